@@ -84,8 +84,12 @@ def solve(
     for a in key.answers.values():
         if a.kind == "quantity":
             typer.echo(f"  {a.label} = {a.value:.6g} {a.unit}".rstrip())
+        elif a.kind == "equations":
+            typer.echo(f"  {a.label}:")
+            for equation in a.equations:
+                typer.echo(f"    {equation}")
         else:
-            typer.echo(f"  {a.label}: y = {a.expr}   (x, y in {a.unit})")
+            typer.echo(f"  {a.label} = {a.expr}   ({a.variable} and the result in {a.unit})")
     for step in key.steps:
         typer.echo(f"    {step.text}")
 

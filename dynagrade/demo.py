@@ -27,6 +27,8 @@ def right_answers(key: AnswerKey) -> dict[str, str]:
     for name, a in key.answers.items():
         if a.kind == "quantity":
             out[name] = f"{a.value:.4g} {a.unit}".strip()
+        elif a.kind == "equations":
+            out[name] = "; ".join(a.equations)
         else:
             out[name] = a.expr.replace("*x^2", "*x**2")
     return out

@@ -25,6 +25,9 @@ import sympy
 MAX_LENGTH = 500
 MAX_DEPTH = 30
 MAX_NODES = 200
+LAW_LENGTH = 3000
+LAW_NODES = 1200
+"""Limits for a law with parameters (8.6: q(t) in m, r, P, b … can be long by nature)."""
 MAX_EXPONENT = 10.0
 MAX_POWER_DEGREE = 100
 """Largest product of nested exponents, ``(x^10)^10``; bounds the size of exact sympy numbers."""
@@ -282,13 +285,23 @@ class Call(Expr):
 # --------------------------------------------------------------------------- parsing
 
 
-def parse(text: str, variables: frozenset[str] | set[str]) -> Expr:
-    """Parse untrusted ``text`` into an :class:`Expr` using only ``variables``; raise ExprError."""
+def parse(
+    text: str,
+    variables: frozenset[str] | set[str],
+    *,
+    max_length: int = MAX_LENGTH,
+    max_nodes: int = MAX_NODES,
+) -> Expr:
+    """Parse untrusted ``text`` into an :class:`Expr` using only ``variables``; raise ExprError.
+
+    ``max_length``/``max_nodes`` may be raised (never lifted) for answers that are long by
+    nature: the laws of task 8.6 (:data:`LAW_LENGTH`, :data:`LAW_NODES`).
+    """
     if not isinstance(text, str):
         raise ExprError("the expression must be text")
-    if len(text) > MAX_LENGTH:
+    if len(text) > max_length:
         raise ExprError(
-            f"expression too long ({len(text)} > {MAX_LENGTH} characters)", code="too-long"
+            f"expression too long ({len(text)} > {max_length} characters)", code="too-long"
         )
     clashes = set(variables) & (CONSTANTS.keys() | FUNCTIONS.keys())
     if clashes:
@@ -309,7 +322,7 @@ def parse(text: str, variables: frozenset[str] | set[str]) -> Expr:
             "cannot read the expression: write products with '*' (2*x, not 2x) "
             "and powers with '^' (x^2)"
         ) from error
-    return _Builder(source, frozenset(variables)).build(tree.body)
+    return _Builder(source, frozenset(variables), max_nodes).build(tree.body)
 
 
 def parse_number(text: str) -> sympy.Expr:
@@ -339,10 +352,11 @@ def _check_parentheses(source: str) -> None:
 class _Builder:
     """Turn a whitelisted Python AST into an :class:`Expr`, enforcing every limit on the way."""
 
-    def __init__(self, source: str, variables: frozenset[str]) -> None:
+    def __init__(self, source: str, variables: frozenset[str], max_nodes: int = MAX_NODES) -> None:
         self.source = source
         self.variables = variables
         self.nodes = 0
+        self.max_nodes = max_nodes
 
     def build(self, node: ast.expr) -> Expr:
         expr, _ = self._build(node, 1)
@@ -353,8 +367,8 @@ class _Builder:
         if depth > MAX_DEPTH:
             raise ExprError(f"expression too deeply nested (more than {MAX_DEPTH} levels)")
         self.nodes += 1
-        if self.nodes > MAX_NODES:
-            raise ExprError(f"expression too complex (more than {MAX_NODES} parts)")
+        if self.nodes > self.max_nodes:
+            raise ExprError(f"expression too complex (more than {self.max_nodes} parts)")
         if isinstance(node, ast.Constant):
             return self._number(node), 1
         if isinstance(node, ast.Name):
@@ -464,7 +478,8 @@ def from_sympy(expr: sympy.Expr) -> str:
     if not isinstance(expr, sympy.Basic):
         raise TypeError(f"expected a sympy expression, got {type(expr).__name__}")
     text = str(_tree_from_sympy(expr))
-    parse(text, {symbol.name for symbol in expr.free_symbols})
+    parse(text, {symbol.name for symbol in expr.free_symbols}, max_length=LAW_LENGTH,
+          max_nodes=LAW_NODES)  # fmt: skip
     return text
 
 

@@ -7,9 +7,11 @@ happens only where something is shown to a person.
 
 from __future__ import annotations
 
+import math
+import re
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 
 class Record(BaseModel):
@@ -72,11 +74,69 @@ class ExpressionAnswer(Record):
     variable: str
     unit: str
     domain: tuple[float, float]
+    parameters: dict[str, tuple[float, float]] = {}
+    """Symbols the law may also contain (m, P, x0 ...) with their physical sampling ranges."""
     tolerance: Tolerance = Tolerance()
     weight: float = Field(default=1.0, gt=0.0)
 
 
-Answer = Annotated[QuantityAnswer | ExpressionAnswer, Field(discriminator="kind")]
+MAX_EQUATIONS = 4
+"""Most equations (coordinates) a system of equations of motion may have."""
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+class EquationsAnswer(Record):
+    """A reference system of equations of motion, one per generalized coordinate.
+
+    ``equations`` are in the student notation of this module (``x''``, ``phi'`` ...).
+    ``parameters`` maps every parameter the equations may use to its physical sampling range
+    (masses > 0, lengths > 0; ``g: (9.81, 9.81)`` fixes a value).  ``state_ranges`` gives the range
+    of every coordinate and every velocity, keyed as written: ``x``, ``x'``, ``phi``, ``phi'``.
+
+    Graded by :func:`dynagrade.grading.equations.compare_equations` (the student notation is
+    documented there).
+    """
+
+    kind: Literal["equations"] = "equations"
+    name: str
+    label: str
+    equations: tuple[str, ...]
+    coordinates: tuple[str, ...]
+    parameters: dict[str, tuple[float, float]]
+    state_ranges: dict[str, tuple[float, float]]
+    tolerance: Tolerance = Tolerance()
+    weight: float = Field(default=1.0, gt=0.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> EquationsAnswer:
+        if not 1 <= len(self.coordinates) <= MAX_EQUATIONS:
+            raise ValueError(f"between 1 and {MAX_EQUATIONS} coordinates are needed")
+        if len(set(self.coordinates)) != len(self.coordinates):
+            raise ValueError("coordinates must be distinct")
+        if len(self.equations) != len(self.coordinates):
+            raise ValueError("one reference equation per coordinate is needed")
+        from dynagrade.expr import CONSTANTS, FUNCTIONS
+
+        reserved = CONSTANTS.keys() | FUNCTIONS.keys()
+        for name in (*self.coordinates, *self.parameters):
+            if not _IDENTIFIER.fullmatch(name) or "__" in name or name in reserved:
+                raise ValueError(f"{name!r} cannot name a coordinate or a parameter")
+        clash = set(self.coordinates) & self.parameters.keys()
+        if clash:
+            raise ValueError(f"{min(clash)!r} is both a coordinate and a parameter")
+        states = {name for q in self.coordinates for name in (q, q + "'")}
+        if set(self.state_ranges) != states:
+            raise ValueError(
+                "state_ranges must give exactly the coordinates and velocities: "
+                + ", ".join(sorted(states))
+            )
+        for name, (low, high) in (*self.parameters.items(), *self.state_ranges.items()):
+            if not (math.isfinite(low) and math.isfinite(high) and low <= high):
+                raise ValueError(f"range of {name!r} must be finite with low <= high")
+        return self
+
+
+Answer = Annotated[QuantityAnswer | ExpressionAnswer | EquationsAnswer, Field(discriminator="kind")]
 
 
 class DerivationStep(Record):

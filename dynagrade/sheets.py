@@ -30,7 +30,7 @@ from markupsafe import Markup
 from markupsafe import escape as html_escape
 
 from dynagrade.grading.compare import SYMBOLIC_BASES, format_sig
-from dynagrade.models import AnswerKey, ExpressionAnswer, SheetData
+from dynagrade.models import AnswerKey, EquationsAnswer, ExpressionAnswer, SheetData
 from dynagrade.units import ureg
 
 Format = Literal["html", "md"]
@@ -151,6 +151,9 @@ def key_rows(key: AnswerKey, symbols: dict[str, str] | None = None) -> tuple[Key
         symbol = (symbols or {}).get(name, ans.label)
         if isinstance(ans, ExpressionAnswer):
             rows.append(KeyRow(symbol, _sig_numbers(ans.expr), ans.unit))
+            continue
+        if isinstance(ans, EquationsAnswer):
+            rows.append(KeyRow(symbol, ";  ".join(ans.equations), ""))
             continue
         unit, value = ans.display_unit, ans.value
         if ans.unit in SYMBOLIC_BASES:

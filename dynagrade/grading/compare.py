@@ -17,7 +17,7 @@ from functools import partial
 
 import numpy as np
 
-from dynagrade.expr import ExprError, parse
+from dynagrade.expr import LAW_LENGTH, LAW_NODES, ExprError, parse
 from dynagrade.grading.quantity import AnswerInvalid, parse_multiple, parse_quantity
 from dynagrade.models import (
     ExpressionAnswer,
@@ -36,8 +36,10 @@ An answer with ``unit: G`` is graded with :func:`~dynagrade.grading.quantity.par
 """
 
 SAMPLES = 64
+PARAMETER_SEED = 85
+"""Seed of the parameter samples of a law with parameters (8.6): reproducible verdicts."""
 RECEIVED_LENGTH = 80
-_BOUNDARY_SLACK = 1e-9
+BOUNDARY_SLACK = 1e-9
 """Relative slack on the tolerance bound, so that a value exactly at 1 % passes despite rounding."""
 
 
@@ -52,7 +54,7 @@ def within_tolerance(x: float, ref: float, tol: Tolerance) -> bool:
     if tol.sigfigs is not None:
         # The absolute floor still applies, so that a reference of 0 is gradable.
         return error <= tol.abs or round_sigfigs(x, tol.sigfigs) == round_sigfigs(ref, tol.sigfigs)
-    return error <= max(tol.rel * abs(ref), tol.abs) * (1.0 + _BOUNDARY_SLACK)
+    return error <= max(tol.rel * abs(ref), tol.abs) * (1.0 + BOUNDARY_SLACK)
 
 
 def round_sigfigs(x: float, figures: int) -> Decimal:
@@ -94,7 +96,7 @@ def measure_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) ->
 def compare_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) -> Verdict:
     """Grade a submitted "value unit" against a quantity answer."""
     reply = partial(
-        _verdict, answer.name, answer.weight, expected=_expected_quantity(answer), raw=raw
+        verdict, answer.name, answer.weight, expected=_expected_quantity(answer), raw=raw
     )
     if _is_blank(raw):
         return reply("missing", "missing", "no answer given")
@@ -123,25 +125,28 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     the function's largest size.  ``tolerance.sigfigs`` does not apply to expressions.
     """
     variable = answer.variable
-    reference = parse(answer.expr, {variable})
+    names = {variable, *answer.parameters}
+    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if answer.parameters else {}
+    reference = parse(answer.expr, names, **limits)
     reply = partial(
-        _verdict, answer.name, answer.weight, expected=f"{reference} ({answer.unit})", raw=raw
+        verdict, answer.name, answer.weight, expected=f"{reference} ({answer.unit})", raw=raw
     )
     if _is_blank(raw):
         return reply("missing", "missing", "no answer given")
     try:
         text = _strip_lhs(str(_scalar(raw)), variable, answer.name)
-        student = parse(text, {variable})
+        student = parse(text, names, **limits)
     except AnswerInvalid as error:
         return reply("invalid", error.code, error.message)
     except ExprError as error:
         return reply("invalid", error.code, str(error))
     points = sample_points(answer.domain)
+    env = {variable: points, **sample_parameters(answer.parameters, len(points))}
     # A constant (y = 3) evaluates to a scalar: spread it over the samples.
-    ref_values = np.broadcast_to(reference.evaluate({variable: points}), points.shape)
+    ref_values = np.broadcast_to(reference.evaluate(env), points.shape)
     if not np.all(np.isfinite(ref_values)):
         raise ValueError(f"reference of {answer.name!r} is not finite on {answer.domain}")
-    values = np.broadcast_to(student.evaluate({variable: points}), points.shape)
+    values = np.broadcast_to(student.evaluate(env), points.shape)
     undefined = ~np.isfinite(values)
     if undefined.any():
         where = format_sig(float(points[np.argmax(undefined)]), 3)
@@ -152,7 +157,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     # The floor scales with the function's size, so a sample near a zero of it does not fail.
     tol = answer.tolerance
     floor = max(tol.abs, tol.rel * float(np.max(np.abs(ref_values))))
-    bound = np.maximum(tol.rel * np.abs(ref_values), floor) * (1.0 + _BOUNDARY_SLACK)
+    bound = np.maximum(tol.rel * np.abs(ref_values), floor) * (1.0 + BOUNDARY_SLACK)
     off = np.abs(values - ref_values) > bound
     if not off.any():
         return reply("correct", "correct", "correct")
@@ -162,6 +167,15 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
         f"at {variable} = {where} {answer.unit}"
     )
     return reply("wrong", "wrong-value", message)
+
+
+def sample_parameters(
+    ranges: dict[str, tuple[float, float]], count: int = SAMPLES
+) -> dict[str, np.ndarray]:
+    """Return deterministic uniform samples of each parameter over its range (seeded by name
+    order, so the same answer always meets the same points)."""
+    rng = np.random.default_rng(PARAMETER_SEED)
+    return {name: rng.uniform(*ranges[name], count) for name in sorted(ranges)}
 
 
 def sample_points(domain: tuple[float, float], count: int = SAMPLES) -> np.ndarray:
@@ -207,7 +221,7 @@ def _expected_quantity(answer: QuantityAnswer) -> str:
     return f"{format_sig(_convert(answer.value, answer.unit, unit))} {unit}".strip()
 
 
-def _verdict(
+def verdict(
     name: str,
     weight: float,
     status: VerdictStatus,

@@ -37,8 +37,7 @@ is ``max(abs, rel * max |r|)`` over the samples of that acceleration (the typica
 acceleration that is identically 0 in the reference, the largest of all accelerations is used).
 ``tolerance.sigfigs`` does not apply.
 
-:class:`EquationsAnswer` is defined here for now; it belongs in :mod:`dynagrade.models` (and in
-its ``Answer`` union, with ``kind: equations``).
+:class:`~dynagrade.models.EquationsAnswer` (``kind: equations``) is the reference record.
 """
 
 from __future__ import annotations
@@ -47,21 +46,18 @@ import math
 import re
 from collections.abc import Mapping, Sequence
 from functools import lru_cache, partial, reduce
-from typing import Literal
 
 import numpy as np
 import sympy
-from pydantic import Field, model_validator
 from sympy.solvers.solveset import NonlinearError
 
-from dynagrade.expr import CONSTANTS, FUNCTIONS, Binary, Expr, ExprError, parse
-from dynagrade.grading.compare import _BOUNDARY_SLACK, _verdict, format_sig
+from dynagrade.expr import Binary, Expr, ExprError, parse
+from dynagrade.grading.compare import BOUNDARY_SLACK, format_sig, verdict
 from dynagrade.grading.quantity import AnswerInvalid
-from dynagrade.models import Record, Tolerance, Verdict
+from dynagrade.models import MAX_EQUATIONS, EquationsAnswer, Verdict
 
 MAX_TEXT_LENGTH = 800
 """Longest accepted answer (all equations together), in characters."""
-MAX_EQUATIONS = 4
 SAMPLES = 32
 """Number of sampled (parameters, state) points; at least 20."""
 SEED = 86
@@ -73,62 +69,10 @@ rows and columns to a largest entry of 1) is singular."""
 VELOCITY_SUFFIX = "__d"
 ACCELERATION_SUFFIX = "__dd"
 
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _PRIMED = re.compile(r"(\w+)('+)")
 _DUNDER = re.compile(r"\w*__\w*")
 _TYPOGRAPHIC = str.maketrans({"′": "'", "’": "'", "″": "''"})
 _SEPARATORS = re.compile(r"[;\n\r]")
-
-
-# --------------------------------------------------------------------------- the answer record
-
-
-class EquationsAnswer(Record):
-    """A reference system of equations of motion, one per generalized coordinate.
-
-    ``equations`` are in the student notation of this module (``x''``, ``phi'`` ...).
-    ``parameters`` maps every parameter the equations may use to its physical sampling range
-    (masses > 0, lengths > 0; ``g: (9.81, 9.81)`` fixes a value).  ``state_ranges`` gives the range
-    of every coordinate and every velocity, keyed as written: ``x``, ``x'``, ``phi``, ``phi'``.
-
-    Kept in this module until the lead moves it to :mod:`dynagrade.models`.
-    """
-
-    kind: Literal["equations"] = "equations"
-    name: str
-    label: str
-    equations: tuple[str, ...]
-    coordinates: tuple[str, ...]
-    parameters: dict[str, tuple[float, float]]
-    state_ranges: dict[str, tuple[float, float]]
-    tolerance: Tolerance = Tolerance()
-    weight: float = Field(default=1.0, gt=0.0)
-
-    @model_validator(mode="after")
-    def _check(self) -> EquationsAnswer:
-        if not 1 <= len(self.coordinates) <= MAX_EQUATIONS:
-            raise ValueError(f"between 1 and {MAX_EQUATIONS} coordinates are needed")
-        if len(set(self.coordinates)) != len(self.coordinates):
-            raise ValueError("coordinates must be distinct")
-        if len(self.equations) != len(self.coordinates):
-            raise ValueError("one reference equation per coordinate is needed")
-        reserved = CONSTANTS.keys() | FUNCTIONS.keys()
-        for name in (*self.coordinates, *self.parameters):
-            if not _IDENTIFIER.fullmatch(name) or "__" in name or name in reserved:
-                raise ValueError(f"{name!r} cannot name a coordinate or a parameter")
-        clash = set(self.coordinates) & self.parameters.keys()
-        if clash:
-            raise ValueError(f"{min(clash)!r} is both a coordinate and a parameter")
-        states = {name for q in self.coordinates for name in (q, q + "'")}
-        if set(self.state_ranges) != states:
-            raise ValueError(
-                "state_ranges must give exactly the coordinates and velocities: "
-                + ", ".join(sorted(states))
-            )
-        for name, (low, high) in (*self.parameters.items(), *self.state_ranges.items()):
-            if not (math.isfinite(low) and math.isfinite(high) and low <= high):
-                raise ValueError(f"range of {name!r} must be finite with low <= high")
-        return self
 
 
 # --------------------------------------------------------------------------- notation
@@ -367,7 +311,7 @@ def compare_equations(answer: EquationsAnswer, raw: object) -> Verdict:
     """Grade a submitted system of equations of motion by the accelerations it implies."""
     reference_text = "\n".join(answer.equations)
     reply = partial(
-        _verdict, answer.name, answer.weight, expected="; ".join(answer.equations), raw=raw
+        verdict, answer.name, answer.weight, expected="; ".join(answer.equations), raw=raw
     )
     coordinates = answer.coordinates
     parameters = frozenset(answer.parameters)
@@ -406,7 +350,7 @@ def compare_equations(answer: EquationsAnswer, raw: object) -> Verdict:
     size = np.max(np.abs(reference), axis=0)
     typical = np.where(size > 0, size, np.max(size))
     floor = np.maximum(tol.abs, tol.rel * typical)
-    bound = np.maximum(tol.rel * np.abs(reference), floor) * (1.0 + _BOUNDARY_SLACK)
+    bound = np.maximum(tol.rel * np.abs(reference), floor) * (1.0 + BOUNDARY_SLACK)
     off = np.abs(student - reference) > bound
     if not off.any():
         return reply("correct", "correct", "correct")

@@ -32,9 +32,11 @@ from dynagrade.grading.compare import (
     measure_quantity,
     within_tolerance,
 )
+from dynagrade.grading.equations import compare_equations
 from dynagrade.grading.quantity import AnswerInvalid
 from dynagrade.models import (
     AnswerKey,
+    EquationsAnswer,
     ExpressionAnswer,
     Grade,
     QuantityAnswer,
@@ -250,6 +252,9 @@ def grade_submission(
         raw = sub.answers.get(answer_name)
         if isinstance(answer, ExpressionAnswer):
             verdicts.append(compare_expression(answer, raw))
+            continue
+        if isinstance(answer, EquationsAnswer):
+            verdicts.append(compare_equations(answer, raw))
             continue
         verdict = compare_quantity(answer, raw, policy)
         if verdict.status == "wrong":

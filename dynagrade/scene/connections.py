@@ -62,10 +62,14 @@ class Slides(Record):
     angle: Num = 0
     coordinate: str | None = None
     rotates: bool = False
+    carrier: str | None = None
+    """The line is fixed in this body (a groove in a cart, the face of a prism) and moves and
+    turns with it; ``coordinate`` is then the travel relative to it (ξ).  Place ``carrier`` first."""
 
 
 class Rolls(Record):
-    """The body rolls without slipping along a line (surface on the right of its direction)."""
+    """The body rolls without slipping along a line (surface on the right of its direction);
+    with ``carrier`` the surface belongs to that body (a cylinder on a cart): θ = θ_carrier − s/R."""
 
     kind: Literal["rolls"] = "rolls"
     body: str
@@ -74,6 +78,7 @@ class Rolls(Record):
     angle: Num = 0
     radius: Num
     coordinate: str | None = None
+    carrier: str | None = None
 
 
 class End(Record):
@@ -184,6 +189,8 @@ def relations(
         reference[conn.body] = (x0, y0)
         out = [_eq(f"{conn.body}.x", x - x0), _eq(f"{conn.body}.y", y - y0)]
         return out + ([] if conn.rotates else [_eq(f"{conn.body}.θ", th)])
+    if isinstance(conn, (Slides, Rolls)) and conn.carrier is not None:
+        return _on_moving_line(conn, symbols, reference, where)
     if isinstance(conn, (Slides, Rolls)):
         x, y, th = pose_symbols(conn.body)
         x0, y0 = value(conn.x, symbols, where), value(conn.y, symbols, where)
@@ -241,6 +248,33 @@ def relations(
             out.append(_eq(f"{conn.body} turns with {conn.carrier}", th - thc))
         return out
     return _crank_slider(conn, symbols, reference, where)
+
+
+def _on_moving_line(conn: Slides | Rolls, symbols, reference, where) -> list[Equation]:  # type: ignore[no-untyped-def]
+    """A body moving along a line fixed in body ``carrier``::
+
+    P = C_carrier + R(θ_carrier) (P0 − C_carrier0 + s e)      s: travel relative to ``carrier`` (ξ)
+    """
+    assert conn.carrier is not None
+    if conn.carrier not in reference:
+        raise ValueError(f"{where}: place {conn.carrier} before a body that moves on it")
+    x, y, th = pose_symbols(conn.body)
+    xc, yc, thc = pose_symbols(conn.carrier)
+    x0, y0 = value(conn.x, symbols, where), value(conn.y, symbols, where)
+    ex, ey = unit(angle(conn.angle, symbols, where))
+    s = sp.Symbol(conn.coordinate or f"s_{conn.body}", real=True)
+    cx0, cy0 = reference[conn.carrier]
+    reference[conn.body] = (x0, y0)
+    dx, dy = x0 - cx0 + s * ex, y0 - cy0 + s * ey
+    c, n = sp.cos(thc), sp.sin(thc)
+    out = [_eq(f"{conn.body}.x on {conn.carrier}", x - (xc + c * dx - n * dy)),
+           _eq(f"{conn.body}.y on {conn.carrier}", y - (yc + n * dx + c * dy))]  # fmt: skip
+    if isinstance(conn, Rolls):
+        out.append(_eq(f"{conn.body} rolls on {conn.carrier}",
+                       th - thc + s / value(conn.radius, symbols, where)))  # fmt: skip
+    elif not conn.rotates:
+        out.append(_eq(f"{conn.body} turns with {conn.carrier}", th - thc))
+    return out
 
 
 def _eq(text: str, residual: sp.Expr) -> Equation:

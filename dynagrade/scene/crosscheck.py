@@ -33,13 +33,14 @@ from dynagrade.scene.forces import (
     Friction,
     Push,
     RollingFriction,
+    Spring,
     Viscous,
 )
 from dynagrade.scene.model import G, Model
 
 
 def lagrange_with_mechanics(
-    model: Model, direction: tuple[int, ...] | None = None
+    model: Model, direction: tuple[float, ...] | None = None
 ) -> tuple[sp.Matrix, sp.Matrix]:
     """Return (mass matrix, forcing) of Lagrange's equations formed by sympy.physics.mechanics.
 
@@ -52,7 +53,7 @@ def lagrange_with_mechanics(
     qt = list(me.dynamicsymbols(" ".join(f"dg_q{k}" for k in range(n)), seq=True))
     qdt = [c.diff(t) for c in qt]
     to_t = dict(zip(model.q, qt, strict=True))
-    sense: dict[sp.Expr, int] = dict(zip(qdt, direction, strict=True))
+    sense: dict[sp.Expr, float] = dict(zip(qdt, direction, strict=True))
 
     frame_n = me.ReferenceFrame("N")
     origin = me.Point("O")
@@ -76,6 +77,7 @@ def lagrange_with_mechanics(
         if model.scene.vertical:
             potential += mass * G * y
 
+    potential += _springs(model, points, frames, origin, frame_n, to_t)
     loads = _loads(model, frame_n, frames, points, sense)
     kinetic = sum((p.kinetic_energy(frame_n) for p in parts), sp.Integer(0))
     method = me.LagrangesMethod(kinetic - potential, qt, forcelist=loads, frame=frame_n)
@@ -98,7 +100,7 @@ def _loads(
     frame_n: me.ReferenceFrame,
     frames: dict[str, me.ReferenceFrame],
     points: dict[str, me.Point],
-    sense: dict[sp.Expr, int],
+    sense: dict[sp.Expr, float],
 ) -> list[Load]:
     """Return the forcelist of the scene's force records: (Point, force) and (Frame, torque)."""
     syms = model.symbols
@@ -111,11 +113,25 @@ def _loads(
         if isinstance(force, Push):
             a = angle(force.angle, syms, where)
             mag = value(force.magnitude, syms, where)
+            if force.radius is not None:
+                # The point of the body at radius/at in the drawn configuration, turning with it.
+                rho = value(force.radius, syms, where)
+                at = angle(force.at, syms, where)
+                point = point.locatenew(
+                    f"F{k}", rho * (sp.cos(at) * frame.x + sp.sin(at) * frame.y)
+                )
+                point.v2pt_theory(points[force.body], frame_n, frame)
             loads.append((point, mag * (sp.cos(a) * frame_n.x + sp.sin(a) * frame_n.y)))
         elif isinstance(force, Couple):
             loads.append((frame, value(force.moment, syms, where) * frame_n.z))
         elif isinstance(force, Viscous):
-            loads.append((point, -value(force.b, syms, where) * velocity))
+            if force.to is not None:
+                other = points[force.to]
+                relative = velocity - other.vel(frame_n)
+                loads.append((point, -value(force.b, syms, where) * relative))
+                loads.append((other, value(force.b, syms, where) * relative))
+            else:
+                loads.append((point, -value(force.b, syms, where) * velocity))
         elif isinstance(force, BrakeShoe):
             torque = (value(force.f, syms, where) * value(force.press, syms, where)
                       * value(force.radius, syms, where))  # fmt: skip
@@ -127,18 +143,64 @@ def _loads(
                       else mass * G * sp.Abs(sp.cos(line)))  # fmt: skip
             if isinstance(force, Friction):
                 e = sp.cos(line) * frame_n.x + sp.sin(line) * frame_n.y
-                slip = velocity.dot(e)
+                carrier = _carrier(model, force.body)
+                slip = (velocity - (points[carrier].vel(frame_n) if carrier else 0 * e)).dot(e)
                 magnitude = value(force.f, syms, where) * normal
                 loads.append((point, -magnitude * _sign(slip, sense) * e))
+                if carrier:
+                    loads.append((points[carrier], magnitude * _sign(slip, sense) * e))
             else:
                 magnitude = value(force.delta, syms, where) * normal
                 loads.append((frame, -magnitude * _sign(spin, sense) * frame_n.z))
+        elif isinstance(force, Spring):
+            continue  # conservative: in the potential (_springs)
         else:  # pragma: no cover - a new force kind must be added here too
             raise TypeError(f"{where}: no mechanics load for {type(force).__name__}")
     return loads
 
 
-def _sign(rate: sp.Expr, sense: dict[sp.Expr, int]) -> sp.Expr:
+def _carrier(model: Model, body: str) -> str | None:
+    for conn in model.scene.connections:
+        if isinstance(conn, (Slides, Rolls)) and conn.body == body:
+            return conn.carrier
+    return None
+
+
+def _springs(model: Model, points: dict[str, me.Point], frames: dict[str, me.ReferenceFrame],
+             origin: me.Point, frame_n: me.ReferenceFrame,
+             to_t: dict[sp.Symbol, sp.Expr]) -> sp.Expr:  # fmt: skip
+    """Return the springs' potential from mechanics' own point positions: c((f+λ)² − f²)/2 with
+    λ the displacement of the spring's end along its fixed direction (see ``forces.Spring``).
+
+    The static extensions are the engine's (they come from equilibrium or the data)."""
+    out = sp.Integer(0)
+    statics = model.static_extensions
+    zero = {v: 0 for v in to_t.values()}
+    for spring in model.springs:
+        where = f"spring {spring.name!r}"
+        a = angle(spring.angle, model.symbols, where)
+        e = sp.cos(a) * frame_n.x + sp.sin(a) * frame_n.y
+
+        def end(body: str, radius, at, e=e, where=where) -> sp.Expr:  # type: ignore[no-untyped-def]
+            pos = points[body].pos_from(origin)
+            if radius is not None:
+                frame = frames[body]
+                ang = angle(at, model.symbols, where)
+                rho = value(radius, model.symbols, where)
+                pos = pos + rho * (sp.cos(ang) * frame.x + sp.sin(ang) * frame.y)
+            along = pos.dot(e)
+            return along - along.subs(zero)
+
+        lam = end(spring.body, spring.radius, spring.at)
+        if spring.to is not None:
+            lam -= end(spring.to, spring.to_radius, spring.to_angle)
+        c = value(spring.c, model.symbols, where)
+        f = sp.sympify(statics[spring.name])
+        out += c * ((f + lam) ** 2 - f**2) / 2
+    return out
+
+
+def _sign(rate: sp.Expr, sense: dict[sp.Expr, float]) -> sp.Expr:
     """Return the sign of a velocity (linear in q') for the motion in the given sense."""
     return sp.sign(sp.expand(rate).subs(sense))
 

@@ -309,7 +309,12 @@ def layout(
     for force in model.scene.forces:
         rw = w.radius.get(force.body, 0.0)
         rb = 0.0 if force.body in w.radius or force.body in w.rods else BOX[0] / 2
-        if isinstance(force, Push):
+        if isinstance(force, Push) and force.radius is not None:  # at a point of the body
+            e = ev.unit(force.angle)
+            extra.append(
+                (_point(ev, w, force.body, force.radius, force.at), (e[0] * 58, -e[1] * 58))
+            )
+        elif isinstance(force, Push):
             e = ev.unit(force.angle)
             extra.append((_add(w.pose[force.body], e, rw), (e[0] * (rb + 58), -e[1] * (rb + 58))))
         elif isinstance(force, Couple):
@@ -345,7 +350,11 @@ def layout(
     for force in model.scene.forces:
         sh = shapes[force.body]
         r = sh.radius or BOX[0] / 2
-        if isinstance(force, Push):
+        if isinstance(force, Push) and force.radius is not None:
+            d = (ev.unit(force.angle)[0], -ev.unit(force.angle)[1])
+            at = px(_point(ev, w, force.body, force.radius, force.at))
+            arrows.append((at, _add(at, d, 44), _math(force.magnitude)))
+        elif isinstance(force, Push):
             d = (ev.unit(force.angle)[0], -ev.unit(force.angle)[1])
             arrows.append(
                 (_add(sh.centre, d, r), _add(sh.centre, d, r + 44), _math(force.magnitude))

@@ -17,12 +17,16 @@ Num = str | float | int
 
 
 class Push(Record):
-    """A constant force of ``magnitude`` at the centre of ``body``, in direction ``angle``."""
+    """A constant force of ``magnitude`` in the fixed direction ``angle``, applied at the centre
+    of ``body`` or (``radius``, ``at``) at the point of the body at distance ``radius`` from its
+    centre, ``at`` degrees in the drawn configuration, turning with the body (a lever's end)."""
 
     kind: Literal["force"] = "force"
     body: str
     magnitude: Num
     angle: Num
+    radius: Num | None = None
+    at: Num = 0
 
 
 class Couple(Record):
@@ -66,11 +70,13 @@ class BrakeShoe(Record):
 
 
 class Viscous(Record):
-    """Viscous resistance ``-b v`` on the centre of ``body``."""
+    """Viscous resistance ``-b v`` on the centre of ``body``; with ``to``, ``v`` is the velocity
+    of ``body`` relative to the centre of body ``to`` and ``to`` feels the opposite force."""
 
     kind: Literal["viscous"] = "viscous"
     body: str
     b: Num
+    to: str | None = None
 
 
 class Spring(Record):

@@ -93,8 +93,10 @@ def _bodies_named(item: Connection | Force) -> list[str]:
         return [item.body, item.to]
     if isinstance(item, CrankSlider):
         return [n for n in (item.crank, item.slider, item.rod) if n is not None]
-    if isinstance(item, Spring):
+    if isinstance(item, (Spring, Viscous)):
         return [item.body] + ([item.to] if item.to is not None else [])
+    if isinstance(item, (Slides, Rolls)):
+        return [item.body] + ([item.carrier] if item.carrier is not None else [])
     return [item.body]
 
 
@@ -306,17 +308,23 @@ class Model:
         return {**given, **{n: sp.simplify(roots[f]) for n, f in zip(open_, fs, strict=True)}}
 
     def generalized_forces(
-        self, direction: tuple[int, ...] | None = None, only: frozenset[str] | None = None
+        self,
+        direction: tuple[int, ...] | str | None = None,
+        only: frozenset[str] | None = None,
     ) -> list[sp.Expr]:
         """Return the non-conservative generalized forces for motion with q' along ``direction``.
 
         Friction and rolling resistance oppose the velocity they act on; its sign follows from
         ``direction`` (1-DOF: +1 means q increasing), so the result is exact while the sign of
         each body's motion does not change along the way (``Abs`` keeps it right when it does).
+        ``direction="state"`` keeps the true law ``sign(v)`` in the generalized velocities
+        (2-DOF: the sense of sliding is a property of the state, fixed later from the start).
         ``only`` restricts the sum to the forces on the named bodies (cutting a thread).
         """
-        direction = direction or (1,) * len(self.q)
-        qd = sp.Matrix(direction)
+        if direction == "state":
+            qd = sp.Matrix(self.qd)
+        else:
+            qd = sp.Matrix(direction or (1,) * len(self.q))
         out = [sp.Integer(0)] * len(self.q)
         for k, force in enumerate(self.scene.forces):
             if only is not None and force.body not in only:
@@ -331,11 +339,16 @@ class Model:
                     sp.cos(angle(force.angle, self.symbols, where)),
                     sp.sin(angle(force.angle, self.symbols, where)),
                 )
+                if force.radius is not None:
+                    point = self._point(force.body, force.radius, force.at, where)
+                    jac = sp.Matrix([*point, 0]).jacobian(sp.Matrix(self.q))
                 gen = sp.Matrix([[ex, ey, 0]]) * value(force.magnitude, self.symbols, where) * jac
             elif isinstance(force, Couple):
                 gen = value(force.moment, self.symbols, where) * jac[2, :]
             elif isinstance(force, Viscous):
                 b = value(force.b, self.symbols, where)
+                if force.to is not None:
+                    jac = jac - self.jacobian(force.to)  # relative velocity; "to" feels −R
                 gen = -b * (jac[0:2, :].T * jac[0:2, :] * sp.Matrix(self.qd)).T
             else:
                 gen = self._resistance(force, jac, m, qd, where)
@@ -354,11 +367,24 @@ class Model:
                   else m * G * sp.Abs(sp.cos(line)))  # fmt: skip
         if isinstance(force, Friction):
             ex, ey = sp.cos(line), sp.sin(line)
+            carrier = self._line_carrier(force.body)
+            if carrier is not None:
+                # Sliding on a moving body: the rate is the relative one, the carrier feels -F.
+                if self.poses[carrier][2] != 0:
+                    raise ValueError(f"{where}: friction on a turning carrier is not modelled")
+                jac = jac - self.jacobian(carrier)
             rate = sp.Matrix([[ex, ey, 0]]) * jac
             return -value(force.f, self.symbols, where) * normal * sp.sign((rate * qd)[0]) * rate
         assert isinstance(force, RollingFriction)
         rate = jac[2, :]
         return -value(force.delta, self.symbols, where) * normal * sp.sign((rate * qd)[0]) * rate
+
+    def _line_carrier(self, body: str) -> str | None:
+        """Return the body that carries ``body``'s line (``carrier``), or None for a fixed line."""
+        for conn in self.scene.connections:
+            if isinstance(conn, (Slides, Rolls)) and conn.body == body:
+                return conn.carrier
+        return None
 
     def _line_angle(self, body: str, where: str) -> sp.Expr:
         for conn in self.scene.connections:

@@ -58,10 +58,12 @@ def tasks() -> dict[str, TaskType]:
     """Return the registered task types by id."""
     from dynagrade.tasks.t81 import TASK as T81
     from dynagrade.tasks.t82 import TASK as T82
+    from dynagrade.tasks.t83 import TASK as T83
     from dynagrade.tasks.t84 import TASK as T84
     from dynagrade.tasks.t85 import TASK as T85
+    from dynagrade.tasks.t86 import TASK as T86
 
-    registered: list[TaskType] = [T81, T82, T84, T85]  # type: ignore[list-item]  # own scenes
+    registered: list[TaskType] = [T81, T82, T83, T84, T85, T86]  # type: ignore[list-item]  # own scenes
     return {t.id: t for t in registered}
 
 

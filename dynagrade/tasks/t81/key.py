@@ -7,7 +7,14 @@ import math
 import sympy as sp
 
 from dynagrade.algebra import SolveError
-from dynagrade.models import AnswerKey, DerivationStep, ExpressionAnswer, QuantityAnswer, Tolerance
+from dynagrade.models import (
+    Answer,
+    AnswerKey,
+    DerivationStep,
+    ExpressionAnswer,
+    QuantityAnswer,
+    Tolerance,
+)
 from dynagrade.tasks.t81.equations import Physics, path_expression
 from dynagrade.tasks.t81.scene import PATH, QUANTITIES, Scene
 from dynagrade.tasks.t81.solver import Solution, solve
@@ -33,9 +40,9 @@ def path_domain(sol: Solution) -> tuple[float, float]:
     return (0.0, v["l"] * math.cos(v["alpha"]) if "l" in v else 1.0)
 
 
-def answers(sol: Solution) -> dict[str, QuantityAnswer | ExpressionAnswer]:
+def answers(sol: Solution) -> dict[str, Answer]:
     """Return the reference answers the variant asks for, at full precision."""
-    out: dict[str, QuantityAnswer | ExpressionAnswer] = {}
+    out: dict[str, Answer] = {}
     overrides = sol.scene.variant.tolerance
     for name in sol.scene.variant.determine:
         tol = overrides.get(name, Tolerance())

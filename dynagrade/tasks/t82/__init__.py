@@ -5,11 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     AskedRow,
     DataRow,
     DerivationStep,
-    ExpressionAnswer,
     QuantityAnswer,
     SheetData,
     Tolerance,
@@ -52,7 +52,7 @@ class Task82(EngineTask):
 
         variant = load_variant(scene)
         result = solve(scene, "energy")
-        answers: dict[str, QuantityAnswer | ExpressionAnswer] = {}
+        answers: dict[str, Answer] = {}
         for name, value in (("v1", result.v1), ("a1", result.a1)):
             symbol, _, unit = ASKED[name]
             tol = variant.tolerance.get(name, Tolerance())

@@ -7,11 +7,11 @@ from pathlib import Path
 
 from dynagrade.algebra import SolveError
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     AskedRow,
     DataRow,
     DerivationStep,
-    ExpressionAnswer,
     QuantityAnswer,
     SheetData,
     Tolerance,
@@ -62,7 +62,7 @@ class Task84(EngineTask):
         """Solve and record the named mistakes."""
         variant, _ = _model(scene)
         result = solve(scene)
-        answers: dict[str, QuantityAnswer | ExpressionAnswer] = {
+        answers: dict[str, Answer] = {
             name: QuantityAnswer(name=name, label=name, value=v, unit=u, display_unit=u,
                                  tolerance=variant.tolerance.get(name, Tolerance()))
             for name, (v, u) in answers_of(result).items()

@@ -15,6 +15,7 @@ import yaml
 
 from dynagrade.expr import parse
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     AskedRow,
     DataRow,
@@ -125,7 +126,7 @@ def solve(path: Path, *, overrides: dict[str, float] | None = None) -> Vibration
     return small_vibrations(model, {k: v for k, v in vals.items() if k in model.symbols})
 
 
-def answers(path: Path) -> dict[str, QuantityAnswer | ExpressionAnswer]:
+def answers(path: Path) -> dict[str, Answer]:
     """Return k, T, a and y(t) of a variant file."""
     variant, _ = _model(path)
     row = table(path.parent)[variant.variant]

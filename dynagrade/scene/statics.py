@@ -1,0 +1,595 @@
+"""Statics of a 1-DOF scene at its drawn configuration: the principle of virtual work.
+
+A mechanism in equilibrium is studied at one configuration only, the drawn one (q = 0), so the
+kinematics are needed there to first order and no more.  The connections give residuals
+R(z, q) = 0 in the unknowns z (every body's pose and the auxiliary travels of sliders); the
+drawn configuration z0 is every body's reference centre with rotation 0 (the engine's
+convention), and the virtual displacements follow by implicit differentiation::
+
+        R(z0, 0) = 0                      assembled in the drawn configuration
+        R_z dz/dq = -R_q   at (z0, 0)     one degree of freedom: R_z square and regular
+
+This needs no choice of branch for a closed loop (a four-bar, a rocker with a sliding pin): the
+drawing picks it.  The relations are derived once per scene in symbols (:func:`loop`) and
+compiled; at given lengths and angles the drawing and dz/dq are numbers in double precision
+(never rounded).  :class:`DrawnModel` is a :class:`~dynagrade.scene.model.Model` whose poses are
+z0 + (dz/dq) q, exact to first order, so Π'(0) and Q(0) of the engine are exact to round-off.
+
+Two methods, independent of each other:
+
+* :func:`solve_equilibrium`: δA = (-Π'(0) + Q(0)) δq = 0 is linear in the unknown parameter
+  (P, M, Q, c or h; the other force parameters stay symbols too); it is solved for the unknown
+  in symbols, then the numbers are substituted (decimals as exact rationals).
+* :func:`finite_difference_work`: positions at q = ±ε by Newton on the full (nonlinear)
+  residuals from z0; the work of the active forces (gravity, springs, forces, couples) from the
+  drawn configuration to each, evaluated from the positions alone.  In equilibrium the central
+  difference vanishes to round-off and each one-sided work is O(ε²);
+  :func:`solve_by_finite_differences` finds the unknown that makes it vanish.
+
+Extra primitives for loops (this module's :data:`StaticConnection` adds them to the engine's):
+``free`` places a body without constraining it, ``pin`` hinges two bodies (or a body to the
+ground) at a point of the drawing, ``turn`` makes the rotation of a body the coordinate.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Annotated, Any, Literal, Union, get_args
+
+import numpy as np
+import sympy as sp
+from pydantic import Field, model_validator
+
+from dynagrade.models import Record
+from dynagrade.scene.bodies import pose_symbols
+from dynagrade.scene.connections import Connection, relations
+from dynagrade.scene.expressions import value
+from dynagrade.scene.forces import Couple, Push, Spring
+from dynagrade.scene.model import Model, Scene
+
+Num = str | float | int
+EPS = 1e-6
+"""Default virtual displacement of the numerical check (m or rad of the coordinate)."""
+
+
+class StaticsError(ValueError):
+    """The drawn configuration is not assembled, not 1-DOF, singular, or not well posed."""
+
+
+class Free(Record):
+    """Place ``body`` with its centre at (x, y) in the drawing, unconstrained (pins hold it)."""
+
+    kind: Literal["free"] = "free"
+    body: str
+    x: Num = 0
+    y: Num = 0
+
+
+class Pin(Record):
+    """Hinge the point of ``body`` at (x, y) of the drawing to the point of ``to`` there (or to
+    the ground without ``to``): two relations.  Both bodies are placed first::
+
+        body ●───────○ (x, y) ───────● to      the two material points stay together
+    """
+
+    kind: Literal["pin"] = "pin"
+    body: str
+    to: str | None = None
+    x: Num
+    y: Num
+
+
+class Turn(Record):
+    """Make the rotation of ``body`` (counter-clockwise, radians, from the drawing) the
+    generalized coordinate ``coordinate``."""
+
+    kind: Literal["turn"] = "turn"
+    body: str
+    coordinate: str
+
+
+_ENGINE = get_args(get_args(Connection)[0])
+StaticConnection = Annotated[
+    Union[(*_ENGINE, Free, Pin, Turn)],  # type: ignore[valid-type]
+    Field(discriminator="kind"),
+]
+"""The engine's connections plus ``free``, ``pin`` and ``turn``."""
+
+
+class StaticScene(Scene):
+    """A scene that may use the loop primitives; one coordinate, drawn at q = 0."""
+
+    connections: tuple[StaticConnection, ...]  # type: ignore[assignment]
+
+    @model_validator(mode="after")
+    def _pins(self) -> StaticScene:
+        known = {b.name for b in self.bodies}
+        for conn in self.connections:
+            if isinstance(conn, Pin) and conn.to is not None and conn.to not in known:
+                raise ValueError(f"pin: unknown body {conn.to!r}")
+        if len(self.coordinates) != 1:
+            raise ValueError("a statics scene has one generalized coordinate")
+        return self
+
+
+def _call(f: Any, *args: float) -> np.ndarray:
+    """Evaluate a lambdified function as a float array."""
+    return np.asarray(f(*args), dtype=np.float64)
+
+
+def _exact(v: float | int | sp.Expr) -> sp.Expr:
+    """Return a number as an exact sympy number (a float as the decimal it prints)."""
+    if isinstance(v, sp.Expr):
+        return v
+    if isinstance(v, int):
+        return sp.Integer(v)
+    return sp.Rational(repr(float(v)))
+
+
+def _rot(th: sp.Expr, dx: sp.Expr, dy: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    return sp.cos(th) * dx - sp.sin(th) * dy, sp.sin(th) * dx + sp.cos(th) * dy
+
+
+def _loop_relations(
+    conn: Free | Pin | Turn,
+    symbols: Mapping[str, sp.Expr],
+    reference: dict[str, tuple[sp.Expr, sp.Expr]],
+    where: str,
+) -> list[tuple[str, sp.Expr]]:
+    if isinstance(conn, Free):
+        reference[conn.body] = (value(conn.x, symbols, where), value(conn.y, symbols, where))
+        return []
+    if isinstance(conn, Turn):
+        return [(f"{conn.body} turns by {conn.coordinate}",
+                 pose_symbols(conn.body)[2] - sp.Symbol(conn.coordinate, real=True))]  # fmt: skip
+    px, py = value(conn.x, symbols, where), value(conn.y, symbols, where)
+
+    def material(body: str) -> tuple[sp.Expr, sp.Expr]:
+        if body not in reference:
+            raise StaticsError(f"{where}: place {body} before pinning it")
+        x, y, th = pose_symbols(body)
+        cx, cy = reference[body]
+        dx, dy = _rot(th, px - cx, py - cy)
+        return x + dx, y + dy
+
+    ax, ay = material(conn.body)
+    bx, by = material(conn.to) if conn.to is not None else (px, py)
+    name = f"{conn.body}-{conn.to or 'ground'} pin"
+    return [(f"{name} (x)", ax - bx), (f"{name} (y)", ay - by)]
+
+
+@dataclass(frozen=True)
+class Loop:
+    """The relations of a scene, once, in symbols: residuals R(z, q; p) with p the parameters
+    they use, the drawn configuration z0(p), and numpy versions of R, R_z, R_q and z0."""
+
+    q: sp.Symbol
+    unknowns: tuple[sp.Symbol, ...]
+    residuals: tuple[sp.Expr, ...]
+    names: tuple[str, ...]
+    params: tuple[sp.Symbol, ...]
+    drawn: tuple[sp.Expr, ...]
+    functions: tuple[Any, Any, Any, Any]
+    """R(z, q, p), R_z(z, q, p), R_q(z, q, p), z0(p), compiled with numpy."""
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """The drawn configuration and its first-order virtual displacements at given numbers.
+
+    ``drawn`` z0 and ``rate`` dz/dq at q = 0 (floats, double precision), ``gap`` the largest
+    |R(z0, 0)|, ``conditioning`` σ_min/σ_max of R_z there; ``loop`` and ``p`` the numbers.
+    """
+
+    loop: Loop
+    p: tuple[float, ...]
+    drawn: dict[sp.Symbol, float]
+    rate: dict[sp.Symbol, float]
+    gap: float
+    """Largest |R(z0, 0)| (m or rad): how well the drawing is assembled."""
+    conditioning: float
+    """σ_min/σ_max of R_z at the drawing: 0 at a dead point or with more than 1 DOF."""
+
+    @property
+    def q(self) -> sp.Symbol:
+        """Return the coordinate."""
+        return self.loop.q
+
+    @property
+    def unknowns(self) -> tuple[sp.Symbol, ...]:
+        """Return the poses and travels z."""
+        return self.loop.unknowns
+
+    @property
+    def residuals(self) -> tuple[sp.Expr, ...]:
+        """Return the relations R(z, q; p) (symbols)."""
+        return self.loop.residuals
+
+    def residual(self, z: np.ndarray, qv: float) -> np.ndarray:
+        """Return R(z, q) at these numbers."""
+        return _call(self.loop.functions[0], *z, qv, *self.p)
+
+    def jacobian(self, z: np.ndarray, qv: float) -> np.ndarray:
+        """Return R_z(z, q) at these numbers."""
+        return _call(self.loop.functions[1], *z, qv, *self.p)
+
+
+_LOOPS: dict[int, tuple[Scene, Loop]] = {}
+
+
+def loop(scene: Scene, symbols: Mapping[str, sp.Expr]) -> Loop:
+    """Return the scene's relations and drawn configuration in symbols (derived once per scene
+    object); :class:`StaticsError` if a body has no drawn position or q is unused."""
+    hit = _LOOPS.get(id(scene))
+    if hit is not None and hit[0] is scene:
+        return hit[1]
+    where = f"scene {scene.title!r}"
+    pairs, reference = _relations(scene, symbols)
+    (q,) = (sp.Symbol(c, real=True) for c in scene.coordinates)
+    poses = [s for b in scene.bodies for s in pose_symbols(b.name)]
+    residuals = [sp.sympify(r) for _, r in pairs]
+    known = set(symbols.values())
+    free = set().union(*(r.free_symbols for r in residuals))
+    aux = sorted(free - set(poses) - {q} - known, key=str)
+    if not any(r.has(q) for r in residuals):
+        raise StaticsError(f"{where}: no connection uses the coordinate {q}")
+    unplaced = [b.name for b in scene.bodies if b.name not in reference]
+    if unplaced:
+        raise StaticsError(f"{where}: no drawn position for body {', '.join(unplaced)} "
+                           "(place it: fixed, slides, carried, free ...)")  # fmt: skip
+    drawn: dict[sp.Symbol, sp.Expr] = {q: sp.Integer(0)}
+    for b in scene.bodies:
+        x, y, th = pose_symbols(b.name)
+        cx, cy = reference[b.name]
+        drawn |= {x: sp.sympify(cx), y: sp.sympify(cy), th: sp.Integer(0)}
+    _drawn_travels(residuals, aux, drawn, where)
+    unknowns = tuple(poses + aux)
+    if len(residuals) != len(unknowns):
+        raise StaticsError(
+            f"{where}: {len(residuals)} relations for {len(unknowns)} unknown poses and travels "
+            f"with {q} given: the mechanism has {len(unknowns) - len(residuals) + 1} degrees of "
+            "freedom, not 1" if len(residuals) < len(unknowns) else
+            f"{where}: {len(residuals)} relations for {len(unknowns)} unknowns: redundant "
+            "constraints"
+        )  # fmt: skip
+    z0 = [drawn[s] for s in unknowns]
+    used = set().union(free, *(sp.sympify(e).free_symbols for e in z0)) & known
+    params = tuple(sorted(used, key=str))
+    args = (*unknowns, q, *params)
+    mat = sp.Matrix(residuals)
+    functions = (
+        sp.lambdify(args, residuals, "numpy"),
+        sp.lambdify(args, mat.jacobian(sp.Matrix(unknowns)), "numpy"),
+        sp.lambdify(args, mat.diff(q), "numpy"),
+        sp.lambdify(params, z0, "numpy"),
+    )
+    out = Loop(q, unknowns, tuple(residuals), tuple(n for n, _ in pairs), params, tuple(z0),
+               functions)  # fmt: skip
+    if len(_LOOPS) > 256:
+        _LOOPS.clear()
+    _LOOPS[id(scene)] = (scene, out)
+    return out
+
+
+def kinematics(
+    scene: Scene, symbols: Mapping[str, sp.Expr], values: Mapping[str, float]
+) -> Kinematics:
+    """Return the drawn configuration and dz/dq there at the given numbers (SI, by name);
+    :class:`StaticsError` if it is not assembled (residuals off by more than 1e-9), not one
+    degree of freedom, or singular (a dead point)."""
+    where = f"scene {scene.title!r}"
+    lp = loop(scene, symbols)
+    left = [str(s) for s in lp.params if str(s) not in values]
+    if left:
+        raise StaticsError(f"{where}: the kinematics need a value of {', '.join(left)}")
+    p = tuple(float(values[str(s)]) for s in lp.params)
+    z0 = _call(lp.functions[3], *p)
+    at0 = np.abs(_call(lp.functions[0], *z0, 0.0, *p))
+    gap = float(at0.max()) if at0.size else 0.0
+    if not math.isfinite(gap) or gap > 1e-9:
+        worst = int(np.nanargmax(np.where(np.isfinite(at0), at0, np.inf)))
+        raise StaticsError(f"{where}: not assembled in the drawing: relation "
+                           f"{lp.names[worst]!r} is off by {gap:.3g}")  # fmt: skip
+    jac = _call(lp.functions[1], *z0, 0.0, *p)
+    rhs = -_call(lp.functions[2], *z0, 0.0, *p).reshape(-1)
+    sv = np.linalg.svd(jac, compute_uv=False)
+    if sv[-1] <= 1e-9 * max(sv[0], 1.0):
+        raise StaticsError(f"{where}: the drawn configuration is singular (a dead point, or "
+                           f"more than one degree of freedom): σ_min/σ_max = {sv[-1] / sv[0]:.2g}")  # fmt: skip
+    rate = np.linalg.solve(jac, rhs)
+    return Kinematics(lp, p, dict(zip(lp.unknowns, map(float, z0), strict=True)),
+                      dict(zip(lp.unknowns, map(float, rate), strict=True)), gap,
+                      float(sv[-1] / sv[0]))  # fmt: skip
+
+
+def _relations(
+    scene: Scene, symbols: Mapping[str, sp.Expr]
+) -> tuple[list[tuple[str, sp.Expr]], dict[str, tuple[sp.Expr, sp.Expr]]]:
+    """Return the named residuals of every connection and the drawn centres they record."""
+    reference: dict[str, tuple[sp.Expr, sp.Expr]] = {}
+    pairs: list[tuple[str, sp.Expr]] = []
+    for k, conn in enumerate(scene.connections):
+        if isinstance(conn, (Free, Pin, Turn)):
+            pairs += _loop_relations(conn, symbols, reference, f"connection {k + 1} ({conn.kind})")
+        else:
+            pairs += [(e.name, e.residual) for e in relations(conn, symbols, reference, k)]
+    return pairs, reference
+
+
+def kinematic_parameters(scene: Scene) -> frozenset[str]:
+    """Return the names of the parameters the connections use (lengths and angles): the values
+    :class:`DrawnModel` needs; the others (forces, stiffness, the unknown) stay symbols."""
+    model = Model(scene)
+    return frozenset(str(s) for s in loop(scene, model.symbols).params)
+
+
+def _drawn_travels(
+    residuals: list[sp.Expr], aux: list[sp.Symbol], drawn: dict[sp.Symbol, sp.Expr], where: str
+) -> None:
+    """Fill in the auxiliary travels at the drawing from the relations linear in one of them."""
+    pending = set(aux)
+    at0 = [r.xreplace(drawn) for r in residuals]
+    while pending:
+        done = False
+        for r0 in at0:
+            free = r0.free_symbols & pending
+            if len(free) == 1:
+                (s,) = free
+                slope = sp.diff(r0, s)
+                if not slope.has(s) and slope != 0:
+                    drawn[s] = sp.expand(-r0.xreplace({s: 0}) / slope)
+                    pending.discard(s)
+                    at0 = [r.xreplace({s: drawn[s]}) for r in at0]
+                    done = True
+                    break
+        if not done:
+            raise StaticsError(
+                f"{where}: cannot place {', '.join(map(str, pending))} in the drawing"
+            )
+
+
+@dataclass(frozen=True)
+class DrawnModel(Model):
+    """A model whose poses are exact to first order about the drawing: z0 + (dz/dq) q.
+
+    ``geometry`` gives the values (SI, by parameter name) the kinematics need; the others (forces,
+    stiffness, the unknown) stay symbols in Π and Q.
+    """
+
+    geometry: tuple[tuple[str, float], ...] = ()
+
+    @cached_property
+    def kinematics(self) -> Kinematics:
+        """Return the drawn configuration and its virtual displacements."""
+        return kinematics(self.scene, self.symbols, dict(self.geometry))
+
+    @cached_property
+    def poses(self) -> dict[str, tuple[sp.Expr, sp.Expr, sp.Expr]]:
+        """Return every body's pose to first order in q about the drawing."""
+        kin = self.kinematics
+        (q,) = self.q
+        return {b.name: tuple(sp.Float(kin.drawn[s], 17) + sp.Float(kin.rate[s], 17) * q  # type: ignore[misc]
+                              for s in pose_symbols(b.name))
+                for b in self.scene.bodies}  # fmt: skip
+
+    @cached_property
+    def work(self) -> sp.Expr:
+        """Return δA/δq at q = 0 (:func:`virtual_work`), derived once."""
+        return virtual_work(self)
+
+
+def virtual_work(model: Model) -> sp.Expr:
+    """Return δA/δq at q = 0: −∂Π/∂q(0) + Q(0) (gravity in a vertical scene, springs, forces,
+    couples), in the parameter symbols; zero in equilibrium."""
+    (q,) = model.q
+    work = -sp.diff(model.potential, q) + model.generalized_forces()[0]
+    return sp.expand(work.subs(q, 0))
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """The unknown that makes δA = 0: its value (SI), exact number, formula, and δA/δq."""
+
+    unknown: str
+    value: float
+    exact: sp.Expr
+    formula: sp.Expr
+    work: sp.Expr
+    coefficient: float
+    """∂(δA/δq)/∂unknown at the values: nonzero for a well-posed problem."""
+
+
+def solve_equilibrium(model: Model, unknown: str, values: Mapping[str, float]) -> Equilibrium:
+    """Solve δA/δq(0) = 0 for the parameter ``unknown`` (linear in it) with the other values
+    (SI, by name) substituted exactly; :class:`StaticsError` if it does not enter linearly with
+    a nonzero coefficient."""
+    where = f"scene {model.scene.title!r}"
+    if unknown not in model.symbols:
+        raise StaticsError(f"{where}: the unknown {unknown!r} is not a parameter of the scene")
+    x = model.symbols[unknown]
+    work = model.work if isinstance(model, DrawnModel) else virtual_work(model)
+    if sp.expand(sp.diff(work, x, 2)) != 0:
+        raise StaticsError(f"{where}: the virtual work is not linear in {unknown}")
+    a, b = sp.diff(work, x), work.subs(x, 0)
+    formula = -b / a if a != 0 else sp.nan
+    subs = {
+        model.symbols[k]: _exact(v)
+        for k, v in values.items()
+        if k in model.symbols and k != unknown
+    }
+    a_num, b_num = sp.sympify(a).xreplace(subs), sp.sympify(b).xreplace(subs)
+    missing = a_num.free_symbols | b_num.free_symbols
+    if missing:
+        raise StaticsError(f"{where}: no value for {', '.join(sorted(map(str, missing)))}")
+    scale = max(abs(float(t.xreplace(subs))) for t in sp.Add.make_args(sp.expand(work.subs(x, 1))))
+    if a_num == 0 or abs(float(a_num)) <= 1e-12 * max(scale, 1e-300):
+        raise StaticsError(f"{where}: {unknown} does no virtual work: it is not determined")
+    exact = -b_num / a_num
+    return Equilibrium(unknown, float(exact), exact, formula, work, float(a_num))
+
+
+# --------------------------------------------------------------------------- second method
+
+
+@dataclass(frozen=True)
+class FiniteDifferenceWork:
+    """The work of the active forces from the drawing to q = ±ε and ±ε/2 (J), and its scale.
+
+    ``central`` = (A(+ε) − A(−ε)) / 2ε (J per unit q): zero to round-off in equilibrium;
+    ``gross`` = Σ |δA_i/δq| of the forces one by one, the scale to compare with; ``ahead``,
+    ``back`` = A(±ε) and ``ahead_half``, ``back_half`` = A(±ε/2): O(ε²) in equilibrium (no net
+    work to first order either way); ``newton`` the largest residual left (m or rad).
+    """
+
+    eps: float
+    central: float
+    ahead: float
+    back: float
+    ahead_half: float
+    back_half: float
+    gross: float
+    newton: float
+
+    @property
+    def relative(self) -> float:
+        """Return |central| / gross: round-off (≲ 1e-8) in equilibrium."""
+        return abs(self.central) / self.gross if self.gross else math.inf
+
+    @property
+    def order(self) -> float:
+        """Return the smaller order p of A(±ε) ~ ε^p (from ε and ε/2): 2 in equilibrium, 1 out
+        of it; ``inf`` when both works are at round-off (a mechanism linear in q)."""
+        out = math.inf
+        for full, half in ((self.ahead, self.ahead_half), (self.back, self.back_half)):
+            if abs(full) > 1e-9 * self.gross * self.eps:
+                out = min(out, math.log2(abs(full) / max(abs(half), 1e-300)))
+        return out
+
+
+def _newton(
+    kin: Kinematics, qv: float, z0: np.ndarray, tol: float = 1e-15
+) -> tuple[np.ndarray, float]:
+    """Return z at q = qv by Newton on the nonlinear residuals from the drawing z0."""
+    z = z0.copy()
+    for _ in range(60):
+        r = kin.residual(z, qv)
+        if np.max(np.abs(r)) < tol:
+            break
+        z = z - np.linalg.solve(kin.jacobian(z, qv), r)
+    return z, float(np.max(np.abs(kin.residual(z, qv))))
+
+
+def finite_difference_work(
+    model: DrawnModel, values: Mapping[str, float], eps: float = EPS
+) -> FiniteDifferenceWork:
+    """Evaluate the work of the active forces to q = ±ε, ±ε/2 from the positions alone (Newton on the
+    connection residuals from the drawing), every parameter at ``values`` (SI, the unknown too).
+
+    Gravity (vertical scene): −Σ m g Δy; a force: F·Δr of its point; a couple: M Δθ; a spring:
+    −c((f + λ)² − f²)/2 with λ its extension along its fixed direction (f = static extension).
+    """
+    kin = model.kinematics
+    sym = model.symbols
+    where = f"scene {model.scene.title!r}"
+
+    def num(text: Num | None, what: str) -> float:
+        expr = value(text, sym, f"{where}: {what}").subs(
+            {sym[k]: v for k, v in values.items() if k in sym}
+        )
+        return float(expr)
+
+    z0 = np.array([kin.drawn[s] for s in kin.unknowns])
+    index = {s: i for i, s in enumerate(kin.unknowns)}
+    states = {}
+    worst = 0.0
+    for qv in (eps, -eps, eps / 2, -eps / 2):
+        z, left = _newton(kin, qv, z0)
+        states[qv] = z
+        worst = max(worst, left)
+
+    def pose(z: np.ndarray, body: str) -> tuple[float, float, float]:
+        return tuple(float(z[index[s]]) for s in pose_symbols(body))  # type: ignore[return-value]
+
+    def point(z: np.ndarray, body: str, radius: Num | None, at: Num) -> np.ndarray:
+        x, y, th = pose(z, body)
+        if radius is None:
+            return np.array([x, y])
+        a = num(at, "at") * math.pi / 180 + th
+        rho = num(radius, "radius")
+        return np.array([x + rho * math.cos(a), y + rho * math.sin(a)])
+
+    def works(z: np.ndarray) -> list[float]:
+        out = []
+        if model.scene.vertical:
+            g = float(values["g"])
+            out += [-num(b.mass, "mass") * g * (pose(z, b.name)[1] - pose(z0, b.name)[1])
+                    for b in model.scene.bodies]  # fmt: skip
+        for force in model.scene.forces:
+            if isinstance(force, Push):
+                a = num(force.angle, "angle") * math.pi / 180
+                e = np.array([math.cos(a), math.sin(a)])
+                d = point(z, force.body, force.radius, force.at) - point(
+                    z0, force.body, force.radius, force.at
+                )
+                out.append(num(force.magnitude, "magnitude") * float(e @ d))
+            elif isinstance(force, Couple):
+                out.append(
+                    num(force.moment, "moment") * (pose(z, force.body)[2] - pose(z0, force.body)[2])
+                )
+            elif isinstance(force, Spring):
+                a = num(force.angle, "angle") * math.pi / 180
+                e = np.array([math.cos(a), math.sin(a)])
+                lam = float(e @ (point(z, force.body, force.radius, force.at)
+                                 - point(z0, force.body, force.radius, force.at)))  # fmt: skip
+                if force.to is not None:
+                    lam -= float(e @ (point(z, force.to, force.to_radius, force.to_angle)
+                                      - point(z0, force.to, force.to_radius, force.to_angle)))  # fmt: skip
+                if force.static_extension is None:
+                    raise StaticsError(f"{where}: spring {force.name!r} needs static_extension")
+                f, c = num(force.static_extension, "static_extension"), num(force.c, "c")
+                out.append(-c * ((f + lam) ** 2 - f**2) / 2)
+            else:
+                raise StaticsError(f"{where}: {force.kind} is not an active force of statics")
+        return out
+
+    ahead, back = works(states[eps]), works(states[-eps])
+    gross = sum(abs(a - b) for a, b in zip(ahead, back, strict=True)) / (2 * eps)
+    return FiniteDifferenceWork(eps, (sum(ahead) - sum(back)) / (2 * eps), sum(ahead), sum(back),
+                                sum(works(states[eps / 2])), sum(works(states[-eps / 2])),
+                                gross, worst)  # fmt: skip
+
+
+def solve_by_finite_differences(
+    model: DrawnModel, unknown: str, values: Mapping[str, float]
+) -> float:
+    """Return the unknown (SI) that makes the finite-difference work vanish: the central work is
+    linear in it, so two evaluations (unknown = 0 and 1) give the root exactly."""
+    w0 = finite_difference_work(model, {**values, unknown: 0.0}).central
+    w1 = finite_difference_work(model, {**values, unknown: 1.0}).central
+    if w1 == w0:
+        raise StaticsError(f"scene {model.scene.title!r}: {unknown} does no virtual work")
+    return -w0 / (w1 - w0)
+
+
+__all__ = [
+    "DrawnModel",
+    "Equilibrium",
+    "FiniteDifferenceWork",
+    "Free",
+    "Kinematics",
+    "Pin",
+    "StaticConnection",
+    "StaticScene",
+    "StaticsError",
+    "Turn",
+    "finite_difference_work",
+    "kinematic_parameters",
+    "kinematics",
+    "loop",
+    "solve_by_finite_differences",
+    "solve_equilibrium",
+    "virtual_work",
+]

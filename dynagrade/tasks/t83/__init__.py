@@ -1,0 +1,413 @@
+"""Task 8.3: the principle of virtual work for a mechanism in equilibrium (one unknown).
+
+A variant file reconstructs the mechanism (the figures are lost) in a definite configuration,
+drawn at q = 0; the table row gives the numbers (lengths in cm, Q and P in N, M in N·m, c in
+N/cm, h in cm) and what to determine: P, M, Q, c or h.  The answer solves δA = 0 at q = 0
+(:func:`dynagrade.scene.statics.solve_equilibrium`); the second method is the work of the active
+forces over q = ±ε from the positions alone (:func:`~dynagrade.scene.statics.finite_difference_work`).
+
+Sign conventions: P, M, Q act in the sense the scene draws them and the answer is their
+magnitude (it must come out positive); h is the magnitude of the spring's deflection, as the
+compression (``static_extension: -h``) or extension (``static_extension: h``) that the scene states.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+from typing import Literal
+
+import sympy as sp
+import yaml
+from pydantic import Field
+
+from dynagrade.constants import g as G_SI
+from dynagrade.expr import parse
+from dynagrade.models import (
+    Answer,
+    AnswerKey,
+    AskedRow,
+    DataRow,
+    DerivationStep,
+    QuantityAnswer,
+    Record,
+    SheetData,
+    Tolerance,
+    describe_validation,
+)
+from dynagrade.scene.connections import CrankSlider
+from dynagrade.scene.expressions import value
+from dynagrade.scene.forces import Spring
+from dynagrade.scene.statics import (
+    DrawnModel,
+    Equilibrium,
+    Pin,
+    StaticScene,
+    StaticsError,
+    finite_difference_work,
+    kinematic_parameters,
+    solve_equilibrium,
+)
+from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
+from dynagrade.tasks.t81.check import Check
+from dynagrade.tasks.t82.scene import Assumed
+
+VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.3"
+STEP = 1e-4
+"""Relative perturbation of a given in the "every given matters" check."""
+CENTRAL_TOL = 1e-7
+"""Largest |δA| / Σ|δA_i| of the finite-difference check (round-off is ~1e-9)."""
+ORDER_MIN = 1.9
+"""Smallest order p of the one-sided works A(±ε) ~ ε^p (2 in equilibrium, 1 out of it)."""
+Unknown = Literal["P", "M", "Q", "c", "h"]
+FORCES = ("Q", "P", "M", "c", "h")
+UNITS = {"Q": "N", "P": "N", "M": "N*m", "c": "N/cm", "h": "cm"}
+TO_SI = {"Q": 1.0, "P": 1.0, "M": 1.0, "c": 100.0, "h": 0.01}
+"""Factor from the table's unit to SI (c: N/cm -> N/m, h: cm -> m)."""
+
+
+class Row(Record):
+    """One row of Table 2 (``None`` = not given); lengths in cm, ``angles`` in degrees."""
+
+    model_config = Record.model_config | {"extra": "ignore"}
+    variant: int | str
+    dimensions: dict[str, str] = Field(default_factory=dict)
+    relations: dict[str, str] = Field(default_factory=dict)
+    angles: dict[str, str] = Field(default_factory=dict)
+    Q: str | None = None
+    P: str | None = None
+    M: str | None = None
+    c: str | None = None
+    h: str | None = None
+    determine: Unknown
+    vertical: bool
+    spring: Literal["compressed", "stretched"] | None = None
+    neglect_weight: tuple[str, ...] = ()
+    P_is_weight: bool = False
+    notes: str | None = None
+
+
+class Variant(Record):
+    """A reconstructed 8.3 variant (schema: ``variants/8.3/README.md``)."""
+
+    task: Literal["8.3"]
+    variant: str
+    title: str
+    picture: str
+    configuration: tuple[str, ...] = Field(min_length=1)
+    """The drawn position (angles, which way things point), printed on the sheet."""
+    assumptions: tuple[str, ...]
+    reasoning: str
+    hand: str
+    """The answer by hand: an expression in the parameters giving the unknown in SI."""
+    assumed: dict[str, Assumed] = Field(default_factory=dict)
+    cancels: dict[str, str] = Field(default_factory=dict, description="given -> why it cancels")
+    scene: StaticScene
+    tolerance: dict[str, Tolerance] = Field(default_factory=dict)
+
+
+@functools.cache
+def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
+    """Load Table 2 (and the worked example's row) by variant id."""
+    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
+    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+
+
+def givens(row: Row) -> list[str]:
+    """Return the parameters the row gives: lengths, relation-defined lengths, angles, forces."""
+    names = [*row.dimensions, *row.relations, *row.angles]
+    return names + [n for n in FORCES if getattr(row, n) is not None]
+
+
+def values(
+    variant: Variant, row: Row, *, overrides: dict[str, float] | None = None
+) -> dict[str, float]:
+    """Return every parameter in SI (lengths m, forces N, M N·m, c N/m, h m; angles in degrees):
+    the row, then the assumed values and the row's relations, in whatever order they refer to
+    each other.  ``overrides`` (SI) replace givens before anything derived from them."""
+    overrides = overrides or {}
+    where = f"task 8.3, variant {variant.variant}"
+    out: dict[str, float] = {"g": G_SI}
+    out |= {k: float(v) / 100.0 for k, v in row.dimensions.items()}
+    out |= {k: float(v) for k, v in row.angles.items()}
+    out |= {n: float(getattr(row, n)) * TO_SI[n] for n in FORCES if getattr(row, n) is not None}
+    out |= {k: v for k, v in overrides.items() if k not in row.relations}
+    pending: dict[str, str | float] = {n: a.value for n, a in variant.assumed.items()}
+    units = {n: a.unit for n, a in variant.assumed.items()}
+    pending |= {n: overrides.get(n, text) for n, text in row.relations.items()}
+    while pending:
+        ready = {}
+        for name, raw in pending.items():
+            if not isinstance(raw, str):
+                ready[name] = float(raw) * {"cm": 0.01}.get(units.get(name, ""), 1.0)
+                continue
+            expr = parse(raw, set(out) | set(pending))
+            if expr.variables <= set(out):
+                ready[name] = float(expr.evaluate(out))
+        if not ready:
+            raise ValueError(f"{where}: values refer to each other in a circle: {sorted(pending)}")
+        out |= ready
+        pending = {k: v for k, v in pending.items() if k not in ready}
+    return out
+
+
+def _load(path: Path) -> Variant:
+    try:
+        variant = Variant.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
+    except (OSError, yaml.YAMLError, ValueError) as exc:
+        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    row = table(path.parent).get(variant.variant)
+    if row is None:
+        raise ValueError(f"{path}: variant {variant.variant!r} has no row in table.yaml")
+    params = set(variant.scene.parameters)
+    missing = [n for n in [*givens(row), row.determine] if n not in params]
+    if missing:
+        raise ValueError(f"{path}: scene.parameters must include the row's {', '.join(missing)}")
+    if variant.scene.vertical != row.vertical:
+        plane = "vertical" if row.vertical else "horizontal"
+        raise ValueError(f"{path}: scene.vertical: the statement puts variant {variant.variant} "
+                         f"in a {plane} plane")  # fmt: skip
+    return variant
+
+
+@functools.cache
+def _variant(path: Path) -> Variant:
+    return _load(path)
+
+
+@functools.lru_cache(maxsize=512)
+def _drawn(path: Path, geometry: tuple[tuple[str, float], ...], vertical: bool) -> DrawnModel:
+    scene = _variant(path).scene
+    if vertical != scene.vertical:
+        scene = scene.model_copy(update={"vertical": vertical})
+    return DrawnModel(scene, geometry)
+
+
+def _model_at(path: Path, vals: dict[str, float], vertical: bool | None = None) -> DrawnModel:
+    variant = _variant(path)
+    names = kinematic_parameters(variant.scene)
+    geometry = tuple(sorted((k, v) for k, v in vals.items() if k in names))
+    return _drawn(path, geometry, variant.scene.vertical if vertical is None else vertical)
+
+
+def _model(path: Path) -> tuple[Variant, DrawnModel]:
+    variant = _variant(path)
+    return variant, _model_at(path, values(variant, table(path.parent)[variant.variant]))
+
+
+def solve(
+    path: Path, *, overrides: dict[str, float] | None = None, vertical: bool | None = None
+) -> Equilibrium:
+    """Solve δA = 0 for the row's unknown (SI); ``vertical`` overrides the plane (a mistake
+    model: weights forgotten)."""
+    variant = _variant(path)
+    row = table(path.parent)[variant.variant]
+    vals = values(variant, row, overrides=overrides)
+    return solve_equilibrium(_model_at(path, vals, vertical), row.determine, vals)
+
+
+def answer_value(eq: Equilibrium) -> float:
+    """Return the unknown in the sheet's unit (N, N·m, N/cm, cm)."""
+    return eq.value / TO_SI[eq.unknown]
+
+
+def meaning(row: Row, variant: Variant) -> str:
+    """Say what the unknown is, with its sign convention."""
+    if row.determine == "h":
+        return f"deflection of the spring ({spring_state(variant) or 'as drawn'}), magnitude"
+    if row.determine == "c":
+        return "stiffness factor of the spring"
+    what = {"P": "force P", "M": "moment of the couple M", "Q": "force Q"}[row.determine]
+    if row.vertical and (row.determine == "Q" or (row.determine == "P" and row.P_is_weight)):
+        what = f"weight {row.determine}"
+    return f"{what}, magnitude (acting in the sense drawn)"
+
+
+def spring_state(variant: Variant) -> str | None:
+    """Return "compressed" / "stretched" from the springs' static extensions (-h / +h)."""
+    states = set()
+    for f in variant.scene.forces:
+        if isinstance(f, Spring) and f.static_extension is not None:
+            text = str(f.static_extension).replace(" ", "")
+            states.add("compressed" if text.startswith("-") else "stretched")
+    return states.pop() if len(states) == 1 else None
+
+
+class Task83(EngineTask):
+    """The task-type interface of 8.3; a scene is the variant file's path."""
+
+    id = "8.3"
+
+    def validate(self, path: Path) -> None:
+        """Raise ValueError (naming the file and field) unless the variant file loads."""
+        _load(path)
+
+    def figure(self, scene: Path) -> str:  # type: ignore[override]
+        """Draw the mechanism in its drawn configuration (the unknown at its solved value, so
+        that the senses of the forces and couples are the ones that balance)."""
+        from dynagrade.scene.figure import draw, layout
+
+        variant, model = _model(scene)
+        row = table(scene.parent)[variant.variant]
+        vals = values(variant, row) | {row.determine: solve(scene).value}
+        vals = {k: v for k, v in vals.items() if k in model.symbols}
+        svg = draw(model, vals)
+        # The engine's figure draws a crank as its wheel and the pin; add the crank arm, and the
+        # bars of links joined by pins (centre to pin), which it does not know.
+        lay = layout(model, vals)
+        cranks = [c for c in model.scene.connections if isinstance(c, CrankSlider)]
+        bars = [(lay.shapes[c.crank].centre, pin) for c, pin in zip(cranks, lay.pins, strict=False)]
+        sym = {model.symbols[k]: v for k, v in vals.items()}
+        for c in model.scene.connections:
+            if isinstance(c, Pin):
+                at = lay.px((float(value(c.x, model.symbols, "figure").subs(sym)),
+                             float(value(c.y, model.symbols, "figure").subs(sym))))  # fmt: skip
+                bars += [(lay.shapes[b].centre, at) for b in (c.body, c.to) if b is not None]
+        lines = [f'<line x1="{a[0]:.2f}" y1="{a[1]:.2f}" x2="{b[0]:.2f}" y2="{b[1]:.2f}" '
+                 'stroke-width="3.0"/>' for a, b in bars]  # fmt: skip
+        return svg.replace("\n</svg>\n", "\n" + "\n".join(lines) + "\n</svg>\n") if lines else svg
+
+    def answer_key(self, scene: Path) -> AnswerKey:  # type: ignore[override]
+        """Solve δA = 0 and record the named mistakes."""
+        variant, _ = _model(scene)
+        row = table(scene.parent)[variant.variant]
+        eq = solve(scene)
+        name, unit = row.determine, UNITS[row.determine]
+        answers: dict[str, Answer] = {
+            name: QuantityAnswer(name=name, label=f"{name}: {meaning(row, variant)}",
+                                 value=answer_value(eq), unit=unit, display_unit=unit,
+                                 tolerance=variant.tolerance.get(name, Tolerance()))
+        }  # fmt: skip
+        formula = sp.sstr(eq.formula) if eq.formula.free_symbols else ""
+        return AnswerKey(
+            task=self.id, variant=variant.variant,
+            scene_hash=scene_digest(scene, row.model_dump_json()),
+            method="principle of virtual work at the drawn configuration", answers=answers,
+            mistakes=_mistakes(scene, row, answer_value(eq)),
+            steps=(DerivationStep(text=f"δA/δq = {sp.sstr(eq.work)} = 0 at q = 0"
+                                       + (f": {name} = {formula}" if formula else "")
+                                       + f" = {answer_value(eq):.6g} {unit}"),),
+        )  # fmt: skip
+
+    def sheet_data(self, scene: Path) -> SheetData:  # type: ignore[override]
+        """Return what the sheet shows: the row, the assumed values, the configuration."""
+        variant, _ = _model(scene)
+        row = table(scene.parent)[variant.variant]
+        data = [DataRow(symbol=k, text=f"{v} cm") for k, v in row.dimensions.items()]
+        data += [DataRow(symbol=k, text=v.replace("*", "·"), note="as the table gives it")
+                 for k, v in row.relations.items()]  # fmt: skip
+        data += [DataRow(symbol=k, text=f"{v}°") for k, v in row.angles.items()]
+        data += [DataRow(symbol=n, text=f"{getattr(row, n)} {UNITS[n].replace('*', '·')}")
+                 for n in FORCES if getattr(row, n) is not None]  # fmt: skip
+        for name, a in variant.assumed.items():
+            text = f"{a.value} {a.unit}".strip().replace("*", "·")
+            data.append(DataRow(symbol=name, text=text, note=f"assumed: {a.why}"))
+        plane = ("vertical plane: the weights do work" if row.vertical
+                 else "horizontal plane: the weights do no work")  # fmt: skip
+        data.append(DataRow(symbol="plane", text=plane))
+        state = spring_state(variant)
+        if state is not None and row.determine != "h":
+            data.append(DataRow(symbol="spring", text=f"{state} by h",
+                                note="the table's note" if row.spring else "assumed"))  # fmt: skip
+        asked = (AskedRow(name=row.determine, symbol=row.determine, meaning=meaning(row, variant),
+                          unit=UNITS[row.determine]),)  # fmt: skip
+        return SheetData(
+            task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
+            scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
+            data=tuple(data), asked=asked,
+            assumptions=tuple(f"Configuration: {c}" for c in variant.configuration) + variant.assumptions,
+            answer_help=self.answer_help,
+        )  # fmt: skip
+
+
+def _mistakes(path: Path, row: Row, reference: float) -> dict[str, dict[str, float]]:
+    """Named mistakes: weights forgotten (vertical), c in N/cm taken as N/m, h of wrong sign."""
+    variant = _variant(path)
+    vals = values(variant, row)
+    trials: dict[str, dict] = {}
+    if row.vertical:
+        trials["weights-forgotten"] = {"vertical": False}
+    if row.c is not None:
+        trials["c-as-N/m"] = {"overrides": {"c": vals["c"] / 100.0}}
+    if row.h is not None:
+        trials["spring-sign"] = {"overrides": {"h": -vals["h"]}}
+    out: dict[str, dict[str, float]] = {}
+    for name, kw in trials.items():
+        try:
+            got = answer_value(solve(path, **kw))
+        except (StaticsError, ValueError):
+            continue
+        diff = differing({row.determine: got}, {row.determine: reference})
+        if diff:
+            out[name] = diff
+    return out
+
+
+def check_file(path: Path) -> list[Check]:
+    """Assembled, 1 DOF and regular, well posed, δA = 0 by finite differences both ways, the
+    hand computation agrees, plane and spring as stated, answer positive, every given matters."""
+    variant = _variant(path)
+    vid = variant.variant
+    row = table(path.parent)[vid]
+
+    def result(name: str, ok: bool, message: str) -> Check:
+        return Check(variant=vid, name=name, ok=ok, message=message)
+
+    vals = values(variant, row)
+    try:
+        model = _model_at(path, vals)
+        kin = model.kinematics
+    except (StaticsError, ValueError) as exc:
+        return [result("assembled, one degree of freedom", False, str(exc))]
+    out = [
+        result("assembled", kin.gap < 1e-9, f"largest residual in the drawing {kin.gap:.1e}"),
+        result("one degree of freedom", True,
+               f"{len(kin.unknowns)} poses and travels, {len(kin.residuals)} relations; "
+               f"σ_min/σ_max = {kin.conditioning:.2g} (not singular)"),
+    ]  # fmt: skip
+    try:
+        eq = solve_equilibrium(model, row.determine, vals)
+    except (StaticsError, ValueError) as exc:
+        return [*out, result("well posed", False, str(exc))]
+    out.append(result("well posed", True, f"δA/δq linear in {row.determine}, coefficient "
+                                          f"{eq.coefficient:.4g}"))  # fmt: skip
+    fd = finite_difference_work(model, vals | {row.determine: eq.value})
+    out.append(result("virtual work vanishes", fd.relative < CENTRAL_TOL,
+                      f"finite differences (ε = {fd.eps:g}): |δA| / Σ|δA_i| = {fd.relative:.1e}"))  # fmt: skip
+    out.append(result("no work either way", fd.order >= ORDER_MIN,
+                      f"A(±ε) = {fd.ahead:.2e}, {fd.back:.2e} J: order {fd.order:.3g} in ε"))  # fmt: skip
+    hand = float(parse(variant.hand, set(vals)).evaluate(vals))
+    gap = abs(hand - eq.value) / max(abs(eq.value), 1e-300)
+    out.append(result("hand computation agrees", gap < 1e-9,
+                      f"{variant.hand} = {hand:.10g}, δA = 0 gives {eq.value:.10g} (SI)"))  # fmt: skip
+    state = spring_state(variant)
+    springs = [f for f in variant.scene.forces if isinstance(f, Spring)]
+    if row.spring is not None or (springs and row.h is not None):
+        ok = row.spring is None or state == row.spring
+        out.append(result("spring as stated", ok,
+                          f"table: {row.spring or 'not said'}; scene: {state or 'mixed'}"))  # fmt: skip
+    if (row.c is not None or row.h is not None or row.determine in ("c", "h")) and not springs:
+        out.append(
+            result("spring modelled", False, "the row gives c or h but the scene has no spring")
+        )
+    out.append(result("answer sane", eq.value > 0,
+                      f"{row.determine} = {answer_value(eq):.6g} {UNITS[row.determine]} "
+                      "(positive: acts as drawn)"))  # fmt: skip
+    for name in givens(row):
+        try:
+            moved = solve(path, overrides={name: vals[name] * (1 + STEP)})
+        except (StaticsError, ValueError) as exc:
+            out.append(result(f"{name} matters", False, f"perturbed {name}: {exc}"))
+            continue
+        change = abs(moved.value - eq.value) / abs(eq.value)
+        if name in variant.cancels:
+            out.append(result(f"{name} cancels", change < 1e-9,
+                              f"{variant.cancels[name]}; change {change:.1e}"))  # fmt: skip
+        else:
+            out.append(result(f"{name} matters", change > 1e-9,
+                              f"a relative change {STEP:g} moves {row.determine} by {change:.1e}"))  # fmt: skip
+    return out
+
+
+TASK = Task83(VARIANTS_DIR, SceneHooks(_model, table, values, check_file))
+__all__ = ["TASK", "answer_value", "check_file", "solve", "table", "values"]

@@ -1,0 +1,105 @@
+"""Task 8.6: Lagrange's equations of the second kind for a two-degree-of-freedom scene.
+
+Answers: the two differential equations of motion, symbolic in the table's letters (m, r, g,
+P, M, f, b …) and graded through the accelerations they imply; and, where the equations are
+linear with constant coefficients, the laws q1(t), q2(t) from the table's initial conditions.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from dynagrade.models import AnswerKey, AskedRow, DataRow, DerivationStep, SheetData
+from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
+from dynagrade.tasks.t86.check import check_file
+from dynagrade.tasks.t86.scene import VARIANTS_DIR, Row, model_of, table
+from dynagrade.tasks.t86.solver import answers, solve
+
+SYMBOL_OF = {"xi": "ξ", "phi": "φ", "phi1": "φ1", "phi2": "φ2"}
+
+
+def _values(variant: Any, row: Row) -> dict[str, float]:
+    """Not used: :meth:`Task86.scene_values` needs the file (its check values and row)."""
+    raise NotImplementedError("8.6 scene values come from Task86.scene_values")
+
+
+class Task86(EngineTask):
+    """The task-type interface of 8.6; a scene is the variant file's path."""
+
+    id = "8.6"
+
+    def scene_values(self, path: Path) -> tuple[Any, dict[str, float]]:
+        """Return the model and every parameter's number at the check values (for drawing)."""
+        from dynagrade.tasks.t86.check import _numbers_by_name
+
+        _, model = model_of(path)
+        return model, _numbers_by_name(path, solve(path))
+
+    def answer_key(self, scene: Path) -> AnswerKey:  # type: ignore[override]
+        """Form the equations (and laws) of a variant file."""
+        sol = solve(scene)
+        steps = [DerivationStep(text=f"A = {sol.eom.mass.tolist()}"),
+                 DerivationStep(text=f"A q'' = {sol.eom.rhs.T.tolist()}")]  # fmt: skip
+        if sol.laws is None:
+            steps.append(DerivationStep(text=f"no closed-form laws: {sol.why_no_laws}"))
+        return AnswerKey(
+            task=self.id, variant=sol.variant.variant,
+            scene_hash=scene_digest(scene, sol.row.model_dump_json()),
+            method="Lagrange's equations of the second kind", answers=answers(scene),
+            steps=tuple(steps),
+        )  # fmt: skip
+
+    def sheet_data(self, scene: Path) -> SheetData:  # type: ignore[override]
+        """Return what the sheet shows: the row, the coordinates, assumptions, what to find."""
+        sol = solve(scene)
+        row, variant = sol.row, sol.variant
+        data = []
+        for n in ("m1", "m2", "m3", "m4", "m5", "m6", "m7"):
+            cell = getattr(row, n)
+            if cell is not None:
+                data.append(DataRow(symbol=n, text=f"{cell}m" if cell != "1" else "m"))
+        for n in ("i2y", "i3y"):
+            if getattr(row, n) is not None:
+                data.append(DataRow(symbol=n, text=getattr(row, n)))
+        for n, label in (("P", "forces"), ("M", "moments")):
+            if getattr(row, n):
+                data.append(DataRow(symbol=label, text=", ".join(getattr(row, n))))
+        for n, label in (("f", "f"), ("b", "b")):
+            cell = getattr(row, n)
+            if cell is not None:
+                data.append(DataRow(symbol=label, text=cell))
+        (a, b), (c, d) = row.initial()
+        q1, q2 = row.coordinates()
+        data.append(DataRow(symbol="q1, q2", text=f"{q1}, {q2}", note=f"table: {row.q1}, {row.q2}"))
+        data.append(DataRow(symbol="initial", text=f"{q1}(0) = {a}, {q2}(0) = {b}, "
+                            f"{q1}'(0) = {c}, {q2}'(0) = {d}"))  # fmt: skip
+        for name, meaning in variant.letters.items():
+            data.append(DataRow(symbol=name, text=name, note=meaning))
+        for name, assumed in variant.assumed.items():
+            text = f"{assumed.value} {'°' if assumed.unit == 'deg' else ''}".strip()
+            data.append(DataRow(symbol=name, text=text, note=f"assumed: {assumed.why}"))
+        assumptions = list(variant.assumptions)
+        if sol.direction is not None:
+            assumptions.append("Friction: write it for the sense of sliding at the start (the "
+                               "equations hold while that sense lasts).")  # fmt: skip
+        asked = [AskedRow(name="equations", symbol="equations",
+                          meaning=f"the differential equations of motion in {q1}, {q2}", unit="")]  # fmt: skip
+        if sol.laws is not None:
+            for q in (q1, q2):
+                asked.append(AskedRow(name=f"{q}_t", symbol=f"{SYMBOL_OF.get(q, q)}(t)",
+                                      meaning=f"the law of motion {q}(t), t in s",
+                                      unit="rad" if q.startswith("phi") else "m"))  # fmt: skip
+        else:
+            assumptions.append(f"The equations do not integrate in closed form ({sol.why_no_laws}): "
+                               "only the equations are graded.")  # fmt: skip
+        return SheetData(
+            task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
+            scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
+            data=tuple(data), asked=tuple(asked), assumptions=tuple(assumptions),
+            answer_help=self.answer_help,
+        )  # fmt: skip
+
+
+TASK = Task86(VARIANTS_DIR, SceneHooks(model_of, table, _values, check_file))
+__all__ = ["TASK", "check_file", "solve"]

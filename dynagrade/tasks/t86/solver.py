@@ -1,0 +1,241 @@
+"""Task 8.6: Lagrange's equations of a variant, their closed-form laws, and the answers.
+
+Friction of sliding is ``f N`` against the relative velocity; with two coordinates its sense is
+a property of the motion, so it is fixed once from the start: the initial velocity if it makes
+the body slide, else the initial acceleration (found with friction assumed in that sense and
+checked to agree).  The equations hold while that sense lasts, which the sheet says.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import sympy as sp
+
+from dynagrade.expr import from_sympy
+from dynagrade.grading.equations import ACCELERATION_SUFFIX, VELOCITY_SUFFIX, student_notation
+from dynagrade.models import Answer, EquationsAnswer, ExpressionAnswer, Tolerance
+from dynagrade.scene.forces import Friction
+from dynagrade.scene.lagrange import (
+    EquationsOfMotion,
+    NoClosedFormError,
+    T,
+    closed_form,
+    equations_of_motion,
+    linear_system,
+)
+from dynagrade.scene.model import G
+from dynagrade.tasks.t86.scene import (
+    ANGULAR,
+    Row,
+    Variant,
+    letter_symbols,
+    model_of,
+    substitutions,
+    table,
+)
+
+G_VALUE = 9.81
+PARAMETER_SPREAD = (0.5, 1.5)
+"""Grading samples every letter within these factors of its check value (masses stay > 0)."""
+
+
+@dataclass(frozen=True)
+class Solution:
+    """What a variant's answers come from (symbols of the letters, g kept as a symbol)."""
+
+    variant: Variant
+    row: Row
+    eom: EquationsOfMotion
+    direction: tuple[float, ...] | None
+    laws: tuple[sp.Expr, ...] | None
+    why_no_laws: str
+    q0: tuple[sp.Expr, ...]
+    qd0: tuple[sp.Expr, ...]
+    numbers: dict[sp.Symbol, float]
+
+
+def check_numbers(variant: Variant, model_symbols: dict[str, sp.Symbol]) -> dict[sp.Symbol, float]:
+    """Return the check values by symbol, with g."""
+    out = {model_symbols.get(k, sp.Symbol(k, positive=True)): v
+           for k, v in variant.check_values.items()}  # fmt: skip
+    out[G] = G_VALUE
+    return out
+
+
+def _substituted(eom: EquationsOfMotion, subs: dict[sp.Symbol, sp.Expr]) -> EquationsOfMotion:
+    return EquationsOfMotion(
+        eom.model,
+        eom.mass.subs(subs).applyfunc(sp.simplify),
+        eom.rhs.subs(subs).applyfunc(sp.expand),
+    )
+
+
+def _frictions(variant: Variant) -> bool:
+    return any(isinstance(f, Friction) for f in variant.scene.forces)
+
+
+def sense_of_motion(
+    path: Path, subs: dict[sp.Symbol, sp.Expr], numbers: dict[sp.Symbol, float]
+) -> tuple[float, ...] | None:
+    """Return a generalized velocity along which friction is to oppose the motion (or None)."""
+    variant, model = model_of(path)
+    if not _frictions(variant):
+        return None
+    row = table(path.parent)[variant.variant]
+    letters = letter_symbols(model)
+    _, qd0 = row.initial()
+    v0 = np.array([0.0 if c == "0" else numbers[letters.get(c, sp.Symbol(c, positive=True))]
+                   for c in qd0])  # fmt: skip
+    frictionless = _accelerations(path, subs, numbers, None, skip_friction=True)
+    guess = v0 if np.any(v0) else frictionless
+    for _ in range(3):
+        direction = tuple(float(x) for x in guess + 1e-9 * frictionless)
+        acc = _accelerations(path, subs, numbers, direction)
+        if np.any(v0):
+            return direction
+        if np.allclose(np.sign(acc), np.sign(guess)):
+            return tuple(float(x) for x in acc)
+        guess = acc
+    raise ValueError(
+        f"{path}: friction does not let the system start in a definite sense from rest"
+    )
+
+
+def _accelerations(
+    path: Path,
+    subs: dict[sp.Symbol, sp.Expr],
+    numbers: dict[sp.Symbol, float],
+    direction: tuple[float, ...] | None,
+    *,
+    skip_friction: bool = False,
+) -> np.ndarray:
+    """Return q''(0) at the start (q = q0 = 0 assumed near; velocities zero) at check values."""
+    eom = raw_equations(path, direction)
+    model = eom.model
+    rhs = eom.rhs
+    if skip_friction:
+        rhs = rhs.replace(lambda e: isinstance(e, sp.sign), lambda e: sp.Integer(0))
+    zero = {s: 0 for s in (*model.q, *model.qd)}
+    mass = np.array(eom.mass.subs(subs).subs(zero).subs(numbers), dtype=float)
+    force = np.array(rhs.subs(subs).subs(zero).subs(numbers), dtype=float).ravel()
+    return np.linalg.solve(mass, force)
+
+
+@functools.lru_cache(maxsize=256)
+def raw_equations(path: Path, direction: tuple[float, ...] | None) -> EquationsOfMotion:
+    """Return Lagrange's equations in the scene's own parameters (before the row's values)."""
+    return equations_of_motion(model_of(path)[1], direction)
+
+
+@functools.lru_cache(maxsize=128)
+def solve(path: Path, bump: tuple[str, float] | None = None) -> Solution:
+    """Return Lagrange's equations of a variant file and, where they exist, the closed laws."""
+    variant, model = model_of(path)
+    row = table(path.parent)[variant.variant]
+    subs = substitutions(variant, row, model, bump=bump)
+    letters = letter_symbols(model)
+    numbers = check_numbers(variant, letters)
+    direction = sense_of_motion(path, subs, numbers)
+    eom = _substituted(raw_equations(path, direction), subs)
+    (a, b), (c, d) = row.initial()
+
+    def sym(cell: str) -> sp.Expr:
+        return sp.Integer(0) if cell == "0" else letters.get(cell, sp.Symbol(cell, positive=True))
+
+    q0, qd0 = (sym(a), sym(b)), (sym(c), sym(d))
+    if bump is not None:
+        # A perturbed given that leaves the equations alone cannot move the laws: skip them.
+        return Solution(variant, row, eom, direction, None, "not formed", q0, qd0, numbers)
+    try:
+        laws: tuple[sp.Expr, ...] | None = closed_form(linear_system(eom), q0, qd0, numbers)
+        why = ""
+    except NoClosedFormError as exc:
+        laws, why = None, str(exc)
+    return Solution(variant, row, eom, direction, laws, why, q0, qd0, numbers)
+
+
+def _typed(expr: sp.Expr, sol: Solution) -> sp.Expr:
+    """Rename the model's q, q_dot (and q'' placeholders) to the names a student types."""
+    model = sol.eom.model
+    names = dict(zip(model.q, model.scene.coordinates, strict=True))
+    ren = {q: sp.Symbol(n) for q, n in names.items()}
+    ren |= {
+        qd: sp.Symbol(names[q] + VELOCITY_SUFFIX) for q, qd in zip(model.q, model.qd, strict=True)
+    }
+    ren |= {s: sp.Symbol(s.name) for s in expr.free_symbols if s not in ren}
+    return expr.xreplace(ren)
+
+
+def equation_texts(sol: Solution) -> tuple[str, ...]:
+    """Return the equations ``Σ A_ij q_j'' = rhs_i`` in the student notation."""
+    model = sol.eom.model
+    acc = [sp.Symbol(c + ACCELERATION_SUFFIX) for c in model.scene.coordinates]
+    out = []
+    for i in range(len(acc)):
+        left = sum(
+            (_typed(sol.eom.mass[i, j], sol) * acc[j] for j in range(len(acc))), sp.Integer(0)
+        )
+        right = _typed(sol.eom.rhs[i], sol)
+        out.append(student_notation(f"{from_sympy(sp.expand(left))} = {from_sympy(right)}"))
+    return tuple(out)
+
+
+def _ranges(sol: Solution, names: set[str]) -> dict[str, tuple[float, float]]:
+    low, high = PARAMETER_SPREAD
+    out: dict[str, tuple[float, float]] = {}
+    for symbol, number in sol.numbers.items():
+        if symbol.name not in names:
+            continue
+        out[symbol.name] = (number, number) if symbol == G else (low * number, high * number)
+    missing = names - set(out) - {"t"}
+    if missing:
+        raise ValueError(
+            f"variant {sol.variant.variant}: check_values lacks {', '.join(sorted(missing))}"
+        )
+    return out
+
+
+def answers(path: Path) -> dict[str, Answer]:
+    """Return the equations of motion and, where they exist, the laws q1(t), q2(t)."""
+    sol = solve(path)
+    model = sol.eom.model
+    coords = model.scene.coordinates
+    texts = equation_texts(sol)
+    letters = {s.name for e in (*sol.eom.mass, *sol.eom.rhs) for s in e.free_symbols}
+    letters -= {str(q) for q in model.q} | {str(q) for q in model.qd}
+    tol = sol.variant.tolerance
+    states: dict[str, tuple[float, float]] = {}
+    for c in coords:
+        states[c] = (-1.0, 1.0) if c in ANGULAR else (-0.5, 0.5)
+        states[c + "'"] = (-2.0, 2.0)
+    out: dict[str, Answer] = {
+        "equations": EquationsAnswer(
+            name="equations",
+            label="equations of motion",
+            equations=texts,
+            coordinates=coords,
+            parameters=_ranges(sol, letters),
+            state_ranges=states,
+            tolerance=tol.get("equations", Tolerance()),
+        )
+    }
+    if sol.laws is None:
+        return out
+    for c, law in zip(coords, sol.laws, strict=True):
+        typed = _typed(law, sol).xreplace({T: sp.Symbol("t")})
+        names = {s.name for s in typed.free_symbols} - {"t"}
+        out[f"{c}_t"] = ExpressionAnswer(
+            name=f"{c}_t",
+            label=f"{c}(t)",
+            expr=from_sympy(typed),
+            variable="t",
+            unit="rad" if c in ANGULAR else "m",
+            domain=(0.0, sol.variant.law_horizon),
+            parameters=_ranges(sol, names),
+            tolerance=tol.get(f"{c}_t", Tolerance()),
+        )
+    return out
