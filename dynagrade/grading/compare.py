@@ -151,7 +151,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     if undefined.any():
         where = format_sig(float(points[np.argmax(undefined)]), 3)
         message = (
-            f"your expression is undefined at {variable} = {where} {answer.unit}, inside the domain"
+            f"your expression is undefined at {variable} = {where} {_variable_unit(answer)}, inside the domain"
         )
         return reply("wrong", "undefined", message)
     # The floor scales with the function's size, so a sample near a zero of it does not fail.
@@ -164,7 +164,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     where = format_sig(float(points[np.argmax(off)]), 3)
     message = (
         f"your expression differs from the reference by more than {tol.rel * 100:g} % "
-        f"at {variable} = {where} {answer.unit}"
+        f"at {variable} = {where} {_variable_unit(answer)}"
     )
     return reply("wrong", "wrong-value", message)
 
@@ -186,6 +186,11 @@ def sample_points(domain: tuple[float, float], count: int = SAMPLES) -> np.ndarr
 
 
 # --------------------------------------------------------------------------- helpers
+
+
+def _variable_unit(answer: ExpressionAnswer) -> str:
+    """Return the unit of the variable: seconds for a law in t, else the answer's unit (y(x))."""
+    return "s" if answer.variable == "t" else answer.unit
 
 
 def _strip_lhs(text: str, variable: str, name: str) -> str:
