@@ -21,6 +21,7 @@ wall-clock runs on one core; nothing is asserted (the tests assert the accuracy)
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 import os
@@ -56,7 +57,7 @@ def median_time(fn: Callable[[], object], runs: int) -> tuple[float, object]:
 def rk4(rhs: Callable, y0: np.ndarray, times: np.ndarray) -> np.ndarray:  # type: ignore[type-arg]
     """Classic explicit RK4 on the output grid (fixed step)."""
     y, out = y0.copy(), [y0]
-    for t0, t1 in zip(times[:-1], times[1:], strict=True):
+    for t0, t1 in itertools.pairwise(times):
         h = t1 - t0
         k1 = rhs(t0, y)
         k2 = rhs(t0 + h / 2, y + h / 2 * k1)

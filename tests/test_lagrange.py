@@ -143,7 +143,7 @@ def test_explicit_integrator_fails_on_large_viscosity_and_the_product_still_answ
     An explicit RK4 on a 0.01 s grid is unstable (|λ h| ≫ 2.8) and blows up; RK45 with error
     control survives only by crawling at its stability limit (many thousands of steps).  The
     product's answer does not depend on either: the closed form is exact, and ``integrate``
-    detects the stiffness and switches to Radau, which agrees with it.
+    detects the stiffness and switches to LSODA (implicit), which agrees with it.
     """
     eom, numbers, laws = stiff_case(1e4)
     motion = compile_equations(eom, numbers)  # type: ignore[arg-type]
@@ -161,7 +161,7 @@ def test_explicit_integrator_fails_on_large_viscosity_and_the_product_still_answ
     assert rk45.nfev > 20 * radau.nfev
 
     numeric, method = integrate(motion, y0, times)
-    assert method == "Radau"
+    assert method == "LSODA"
     np.testing.assert_allclose(numeric, exact, rtol=1e-6, atol=1e-8)
 
 
@@ -170,3 +170,20 @@ def test_large_viscosity_limit_is_a_rigid_pair() -> None:
     _, numbers, laws = stiff_case(1e4)
     x = float(laws[0].subs(numbers).subs(T, 2.0))
     assert x == pytest.approx(1.0 * 2.0 + 10.0 / 5.0 * 2.0**2 / 2, rel=1e-4)
+
+
+def test_closed_form_keeps_the_slow_root_accurate_under_large_damping() -> None:
+    """With b = 1e4 the roots of s'' + p s' + k s are far apart; (-p + √(p² − 4k))/2 would lose
+    ~6 digits to cancellation (the laws were off by 3e-10 against every integrator): the law
+    uses z1 = k/z2 instead and agrees with Radau at rtol 1e-12 to 1e-11."""
+    from dynagrade.tasks.t86 import TASK, solve
+
+    sol = solve(TASK.load("example"))
+    numbers = dict(sol.numbers) | {sp.Symbol("b", positive=True): 1e4}
+    motion = compile_equations(sol.eom, numbers)
+    times = np.linspace(0.0, 1.0, 51)
+    y0 = [float(sp.sympify(v).subs(numbers)) for v in (*sol.q0, *sol.qd0)]
+    numeric, _ = integrate(motion, y0, times, method="Radau", rtol=1e-12)
+    exact = np.array([sp.lambdify(T, law.subs(numbers), "numpy")(times) for law in sol.laws or ()])
+    scale = np.abs(exact).max(axis=1, keepdims=True)
+    assert float((np.abs(exact - numeric) / scale).max()) < 1e-11

@@ -158,3 +158,16 @@ def test_equations_answer_file_round_trip() -> None:
     eq = key.answers["equations"]
     assert isinstance(eq, EquationsAnswer)
     assert len(split_equations("; ".join(eq.equations))) == 2
+
+
+def test_friction_that_holds_is_reported_not_given_a_sense(tmp_path: Path) -> None:
+    """Variant 29 with f = 0.9: block 1 on the cart does not slide at the start: an error."""
+    text = (DIR / "v29.yaml").read_text(encoding="utf-8")
+    assert "f: 0.1" in text
+    (tmp_path / "v29.yaml").write_text(text.replace("f: 0.1", "f: 0.9"), encoding="utf-8")
+    (tmp_path / "table.yaml").write_text(
+        (DIR / "table.yaml").read_text(encoding="utf-8"), encoding="utf-8"
+    )
+    checks = check_file(tmp_path / "v29.yaml")
+    assert [c.name for c in checks if not c.ok] == ["equations formed"]
+    assert "friction holds body 1" in checks[0].message

@@ -150,9 +150,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     undefined = ~np.isfinite(values)
     if undefined.any():
         where = format_sig(float(points[np.argmax(undefined)]), 3)
-        message = (
-            f"your expression is undefined at {variable} = {where} {_variable_unit(answer)}, inside the domain"
-        )
+        message = f"your expression is undefined at {variable} = {where} {_variable_unit(answer)}, inside the domain"
         return reply("wrong", "undefined", message)
     # The floor scales with the function's size, so a sample near a zero of it does not fail.
     tol = answer.tolerance

@@ -28,7 +28,7 @@ from collections.abc import Mapping
 from typing import Annotated, Literal
 
 import sympy as sp
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from dynagrade.algebra import Equation
 from dynagrade.models import Record
@@ -39,13 +39,24 @@ Num = str | float | int
 
 
 class Fixed(Record):
-    """The centre of a body is fixed at (x, y); the body rotates (or not: ``rotates: false``)."""
+    """The centre of a body is fixed at (x, y); the body rotates (or not: ``rotates: false``).
+
+    ``coordinate`` makes its rotation (rad, counter-clockwise from the drawing) a generalized
+    coordinate: φ of a wheel or a cage on a fixed axle.
+    """
 
     kind: Literal["fixed"] = "fixed"
     body: str
     x: Num = 0
     y: Num = 0
     rotates: bool = True
+    coordinate: str | None = None
+
+    @model_validator(mode="after")
+    def _turning(self) -> Fixed:
+        if self.coordinate is not None and not self.rotates:
+            raise ValueError(f"fixed {self.body}: a coordinate needs a body that rotates")
+        return self
 
 
 class Slides(Record):
@@ -123,13 +134,15 @@ class Gear(Record):
 
 class Attached(Record):
     """The centre of ``body`` is fixed in ``to`` (an axle in a cart): they translate together;
-    ``body`` may still turn about its centre."""
+    ``body`` may still turn about its centre, and ``coordinate`` makes that rotation (rad,
+    counter-clockwise from the drawing) a generalized coordinate (a cage hinged on a moving axle)."""
 
     kind: Literal["attached"] = "attached"
     body: str
     to: str
     along: Num | None = None
     """Couple the motion only along this direction (degrees), where the other is fixed anyway."""
+    coordinate: str | None = None
 
 
 class Carried(Record):
@@ -188,6 +201,9 @@ def relations(
         x0, y0 = value(conn.x, symbols, where), value(conn.y, symbols, where)
         reference[conn.body] = (x0, y0)
         out = [_eq(f"{conn.body}.x", x - x0), _eq(f"{conn.body}.y", y - y0)]
+        if conn.coordinate is not None:
+            turn = th - sp.Symbol(conn.coordinate, real=True)
+            return [*out, _eq(f"{conn.body}.θ = {conn.coordinate}", turn)]
         return out + ([] if conn.rotates else [_eq(f"{conn.body}.θ", th)])
     if isinstance(conn, (Slides, Rolls)) and conn.carrier is not None:
         return _on_moving_line(conn, symbols, reference, where)
@@ -227,12 +243,21 @@ def relations(
             raise ValueError(f"{where}: place {conn.body} and {conn.to} before attaching them")
         (x0, y0), (xt0, yt0) = reference[conn.body], reference[conn.to]
         dx, dy = (x - x0) - (xt - xt0), (y - y0) - (yt - yt0)
+        turn = []
+        if conn.coordinate is not None:
+            th = pose_symbols(conn.body)[2]
+            turn = [
+                _eq(
+                    f"{conn.body}.θ = {conn.coordinate}", th - sp.Symbol(conn.coordinate, real=True)
+                )
+            ]
         if conn.along is not None:
             ex, ey = unit(angle(conn.along, symbols, where))
-            return [_eq(f"{conn.body} moves with {conn.to}", dx * ex + dy * ey)]
+            return [_eq(f"{conn.body} moves with {conn.to}", dx * ex + dy * ey), *turn]
         return [
             _eq(f"{conn.body} moves with {conn.to} (x)", dx),
             _eq(f"{conn.body} moves with {conn.to} (y)", dy),
+            *turn,
         ]
     if isinstance(conn, Carried):
         x, y, th = pose_symbols(conn.body)

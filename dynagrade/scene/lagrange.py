@@ -42,13 +42,15 @@ class EquationsOfMotion:
 
 
 def equations_of_motion(
-    model: Model, direction: Sequence[float] | None = None
+    model: Model, direction: Sequence[float] | str | None = None
 ) -> EquationsOfMotion:
-    """Form Lagrange's equations; friction opposes the motion with q' along ``direction``."""
+    """Form Lagrange's equations; friction opposes the motion with q' along ``direction``
+    (``"state"``: the true law, sign of the state's own slip)."""
     q, qd = sp.Matrix(model.q), sp.Matrix(model.qd)
     a = model.mass_matrix
     kinetic = (qd.T * a * qd)[0, 0] / 2
-    forces = sp.Matrix(model.generalized_forces(tuple(direction) if direction else None))  # type: ignore[arg-type]
+    sense = direction if isinstance(direction, str) or direction is None else tuple(direction)
+    forces = sp.Matrix(model.generalized_forces(sense))  # type: ignore[arg-type]
     potential = model.potential
     rhs = []
     for i, qi in enumerate(model.q):
@@ -148,8 +150,10 @@ def _scalar_law(
     if abs(value) <= 1e-12 * float((p**2).subs(sample) + abs(k.subs(sample))):
         raise NoClosedFormError("critically damped combination: not handled in closed form")
     if value > 0:
-        root = sp.sqrt(disc)
-        z1, z2 = (-p + root) / 2, (-p - root) / 2
+        # z2 = (-p - √disc)/2 has no cancellation for p > 0; z1 = k/z2 (the product of the
+        # roots) keeps the slow root accurate when damping is large (a stiff system).
+        z2 = (-p - sp.sqrt(disc)) / 2
+        z1 = k / z2
         c1 = (v0 - z2 * (s0 - rest)) / (z1 - z2)
         return rest + c1 * sp.exp(z1 * T) + (s0 - rest - c1) * sp.exp(z2 * T)
     omega = sp.sqrt(-disc) / 2
@@ -201,8 +205,10 @@ def compile_equations(eom: EquationsOfMotion, values: Mapping[sp.Symbol, float])
     return CompiledMotion(len(q), accel)
 
 
-STIFF_RATIO = 1e3
-"""Above this |λ_max| · horizon the integration is stiff and an implicit method is used."""
+STIFF_RATIO = 200.0
+"""Above this |λ_max| · horizon the integration is stiff: an explicit method would need ~|λ|T/3
+steps at its stability limit whatever the tolerance, so LSODA (implicit BDF where stiff) is
+used; scripts/bench_dynamics.py measures it 25x faster than DOP853 at |λ|T ≈ 900."""
 
 
 def stiffness(motion: CompiledMotion, y0: np.ndarray, horizon: float) -> float:
@@ -220,13 +226,13 @@ def integrate(
 ) -> tuple[np.ndarray, str]:
     """Integrate from y0 = (q0, q'0) and return (q at ``times`` (n x len), method used).
 
-    ``auto`` picks DOP853, or Radau when the system is stiff over the horizon (a large relative
+    ``auto`` picks DOP853, or LSODA when the system is stiff over the horizon (a large relative
     viscosity b makes one rate b·μ fast: an explicit method would crawl at its stability limit).
     """
     y = np.asarray(y0, dtype=float)
     horizon = float(times[-1])
     if method == "auto":
-        method = "Radau" if stiffness(motion, y, horizon) > STIFF_RATIO else "DOP853"
+        method = "LSODA" if stiffness(motion, y, horizon) > STIFF_RATIO else "DOP853"
     sol = solve_ivp(motion.rhs, (0.0, horizon), y, method=method, t_eval=times,
                     rtol=rtol, atol=rtol * 1e-2)  # fmt: skip
     if not sol.success:

@@ -3,7 +3,7 @@
 * ``mechanics agrees``: our Lagrange equations equal those of ``sympy.physics.mechanics``
   (compared at sampled states and the check values);
 * ``laws agree with integration``: where a closed form exists, it matches a numerical
-  integration of the equations (DOP853, or Radau when stiff) over the law's horizon;
+  integration of the equations (DOP853, or LSODA when stiff) over the law's horizon;
 * ``inertia``: the mass matrix is positive definite;
 * ``plane``: vertical or horizontal as the statement says (variants 6, 9, 11, 20, 22, 30);
 * ``friction normal``: N = m g cos α is exact (the body does not accelerate across its line);

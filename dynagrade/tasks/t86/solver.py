@@ -18,6 +18,8 @@ import sympy as sp
 from dynagrade.expr import from_sympy
 from dynagrade.grading.equations import ACCELERATION_SUFFIX, VELOCITY_SUFFIX, student_notation
 from dynagrade.models import Answer, EquationsAnswer, ExpressionAnswer, Tolerance
+from dynagrade.scene.connections import Rolls, Slides
+from dynagrade.scene.expressions import angle
 from dynagrade.scene.forces import Friction
 from dynagrade.scene.lagrange import (
     EquationsOfMotion,
@@ -27,7 +29,7 @@ from dynagrade.scene.lagrange import (
     equations_of_motion,
     linear_system,
 )
-from dynagrade.scene.model import G
+from dynagrade.scene.model import G, Model
 from dynagrade.tasks.t86.scene import (
     ANGULAR,
     Row,
@@ -74,59 +76,82 @@ def _substituted(eom: EquationsOfMotion, subs: dict[sp.Symbol, sp.Expr]) -> Equa
     )
 
 
-def _frictions(variant: Variant) -> bool:
-    return any(isinstance(f, Friction) for f in variant.scene.forces)
-
-
 def sense_of_motion(
     path: Path, subs: dict[sp.Symbol, sp.Expr], numbers: dict[sp.Symbol, float]
 ) -> tuple[float, ...] | None:
-    """Return a generalized velocity along which friction is to oppose the motion (or None)."""
+    """Return a generalized velocity along which friction is to oppose the motion (or None).
+
+    A friction whose surfaces already slide at the start takes the sense of the initial slip;
+    one that starts at rest takes the sense of the initial relative acceleration, found with
+    friction assumed in that sense and required to agree (else friction holds: an error).
+    """
     variant, model = model_of(path)
-    if not _frictions(variant):
+    frictions = [f for f in variant.scene.forces if isinstance(f, Friction)]
+    if not frictions:
         return None
     row = table(path.parent)[variant.variant]
     letters = letter_symbols(model)
-    _, qd0 = row.initial()
-    v0 = np.array([0.0 if c == "0" else numbers[letters.get(c, sp.Symbol(c, positive=True))]
-                   for c in qd0])  # fmt: skip
-    frictionless = _accelerations(path, subs, numbers, None, skip_friction=True)
-    guess = v0 if np.any(v0) else frictionless
-    for _ in range(3):
-        direction = tuple(float(x) for x in guess + 1e-9 * frictionless)
-        acc = _accelerations(path, subs, numbers, direction)
-        if np.any(v0):
-            return direction
-        if np.allclose(np.sign(acc), np.sign(guess)):
-            return tuple(float(x) for x in acc)
+    q0, qd0 = row.initial()
+
+    def number(cell: str) -> float:
+        return 0.0 if cell == "0" else numbers[letters.get(cell, sp.Symbol(cell, positive=True))]
+
+    v0 = np.array([number(c) for c in qd0])
+    start = {q: number(c) for q, c in zip(model.q, q0, strict=True)}
+    start |= {qd: number(c) for qd, c in zip(model.qd, qd0, strict=True)}
+    rates = [_slip_rate(model, f.body, subs, numbers) for f in frictions]
+    resting = [k for k, rate in enumerate(rates) if abs(rate @ v0) <= 1e-12 * (1 + abs(v0).max())]
+    guess = _accelerations(path, subs, numbers, "state", start, skip_friction=True)
+    for _ in range(4):
+        direction = v0 + 1e-9 * guess / max(float(np.abs(guess).max()), 1e-300)
+        acc = _accelerations(path, subs, numbers, tuple(float(x) for x in direction), start)
+        if all(np.sign(rates[k] @ acc) == np.sign(rates[k] @ guess) != 0 for k in resting):
+            return tuple(float(x) for x in direction)
         guess = acc
+    names = ", ".join(frictions[k].body for k in resting)
     raise ValueError(
-        f"{path}: friction does not let the system start in a definite sense from rest"
+        f"{path}: friction holds body {names} at the start: it does not slide in either sense"
     )
+
+
+def _slip_rate(
+    model: Model, body: str, subs: dict[sp.Symbol, sp.Expr], numbers: dict[sp.Symbol, float]
+) -> np.ndarray:
+    """Return d(slip)/dq' of a body along its line (relative to its carrier) at the start."""
+    conn = next(c for c in model.scene.connections
+                if isinstance(c, (Slides, Rolls)) and c.body == body)  # fmt: skip
+    a = angle(conn.angle, model.symbols, f"friction on {body}")
+    jac = model.jacobian(body)[0:2, :]
+    if conn.carrier is not None:
+        jac = jac - model.jacobian(conn.carrier)[0:2, :]
+    rate = sp.Matrix([[sp.cos(a), sp.sin(a)]]) * jac
+    zero = {s: 0 for s in (*model.q, *model.qd)}
+    return np.array(rate.subs(zero).subs(subs).subs(numbers), dtype=float).ravel()
 
 
 def _accelerations(
     path: Path,
     subs: dict[sp.Symbol, sp.Expr],
     numbers: dict[sp.Symbol, float],
-    direction: tuple[float, ...] | None,
+    direction: tuple[float, ...] | str | None,
+    start: dict[sp.Symbol, float],
     *,
     skip_friction: bool = False,
 ) -> np.ndarray:
-    """Return q''(0) at the start (q = q0 = 0 assumed near; velocities zero) at check values."""
+    """Return q'' at the start state (q0, q'0) at the check values; ``skip_friction`` drops
+    the friction forces (their ``sign`` of the state law, ``direction="state"``)."""
     eom = raw_equations(path, direction)
-    model = eom.model
     rhs = eom.rhs
     if skip_friction:
         rhs = rhs.replace(lambda e: isinstance(e, sp.sign), lambda e: sp.Integer(0))
-    zero = {s: 0 for s in (*model.q, *model.qd)}
+    zero = start
     mass = np.array(eom.mass.subs(subs).subs(zero).subs(numbers), dtype=float)
     force = np.array(rhs.subs(subs).subs(zero).subs(numbers), dtype=float).ravel()
     return np.linalg.solve(mass, force)
 
 
 @functools.lru_cache(maxsize=256)
-def raw_equations(path: Path, direction: tuple[float, ...] | None) -> EquationsOfMotion:
+def raw_equations(path: Path, direction: tuple[float, ...] | str | None) -> EquationsOfMotion:
     """Return Lagrange's equations in the scene's own parameters (before the row's values)."""
     return equations_of_motion(model_of(path)[1], direction)
 
