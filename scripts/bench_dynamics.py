@@ -1,5 +1,5 @@
-"""Speed against accuracy for the dynamics tasks 8.5 (vibrations) and 8.6 (Lagrange), and the
-solve times of 8.3, 8.5 and 8.6.
+"""Speed against accuracy for tasks 8.3 (virtual work), 8.5 (vibrations) and 8.6 (Lagrange),
+and the solve times of 8.3, 8.5 and 8.6.
 
 * 8.6: the closed-form laws q(t) against numerical integration of the same equations with
   scipy's integrators (RK45, DOP853, LSODA, Radau, BDF) at several tolerances, on an ordinary
@@ -7,13 +7,16 @@ solve times of 8.3, 8.5 and 8.6.
   fixed-step explicit RK4 that diverges on the stiff case.
 * 8.5: the closed-form frequency k = √(C/A) against the frequency measured on a simulation of
   the full nonlinear model, at several release amplitudes and tolerances.
+* 8.3: the unknown from first-order virtual work at the drawing against the one from finite
+  differences of the positions (Newton on the connections) at steps ε = 1e-1 … 1e-10, every
+  variant: truncation error at large ε, round-off at small ε.
 * Solve time per variant (cold key building) of 8.3, 8.5 and 8.6.
 
 Usage::
 
     python scripts/bench_dynamics.py [--quick] [--out DIR]
 
-Writes ``DIR/dynamics.json``, ``DIR/speed_accuracy_86.png`` and ``DIR/speed_accuracy_85.png``
+Writes ``DIR/dynamics.json``, ``DIR/speed_accuracy_86.png``, ``_85.png`` and ``_83.png``
 (matplotlib from the ``bench`` extra), and prints a table.  Timings are medians of several
 wall-clock runs on one core; nothing is asserted (the tests assert the accuracy).
 """
@@ -29,6 +32,7 @@ import platform
 import statistics
 import time
 from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -138,6 +142,74 @@ def vibration_case(variant: str, runs: int) -> dict:  # type: ignore[type-arg]
     return {"variant": variant, "k": vib.k, "rows": rows}  # type: ignore[attr-defined]
 
 
+STEPS_83 = (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10)
+
+
+def statics_case(runs: int, quick: bool) -> dict:  # type: ignore[type-arg]
+    """8.3: virtual work at the drawing (method 1) against finite differences of the positions
+    (method 2) at several steps ε, over every variant: the error of the unknown found."""
+    from dynagrade.scene.statics import (
+        StaticsError,
+        solve_by_finite_differences,
+        solve_equilibrium,
+    )
+    from dynagrade.tasks import t83
+
+    ids = ["example", "1", "11", "21"] if quick else t83.TASK.variant_ids()
+    rows = []
+    for v in ids:
+        path = t83.TASK.load(v)
+        variant, model = t83._model(path)
+        row = t83.table(path.parent)[variant.variant]
+        vals = t83.values(variant, row)
+        exact_time, eq = median_time(partial(solve_equilibrium, model, row.determine, vals), runs)
+        rows.append({"variant": v, "method": "virtual work (first order)", "eps": None,
+                     "time_s": exact_time, "error": 0.0})  # fmt: skip
+        for eps in STEPS_83:
+            fd = partial(solve_by_finite_differences, model, row.determine, vals, eps)
+            try:
+                elapsed, got = median_time(fd, runs)
+                err = abs(float(got) - eq.value) / abs(eq.value)  # type: ignore[arg-type,attr-defined]
+                failure = ""
+            except StaticsError as exc:  # ε too large: the mechanism leaves its assembly
+                elapsed, err, failure = math.nan, math.inf, str(exc)
+            rows.append({"variant": v, "method": "finite differences", "eps": eps,
+                         "time_s": elapsed, "error": err, "failure": failure})  # fmt: skip
+    return {"variants": ids, "rows": rows}
+
+
+def chart_83(case: dict, path: Path) -> None:  # type: ignore[type-arg]
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fd = [r for r in case["rows"] if r["method"] == "finite differences"]
+    fine = [r for r in fd if math.isfinite(r["error"])]
+    for eps in STEPS_83:
+        errs = [max(r["error"], 1e-17) for r in fine if r["eps"] == eps]
+        ax.scatter([eps] * len(errs), errs, s=8, color="tab:blue", alpha=0.5)
+        failed = sum(1 for r in fd if r["eps"] == eps and not math.isfinite(r["error"]))
+        if failed:
+            ax.annotate(f"{failed} fail", (eps, 1.0), fontsize=7, color="crimson", ha="center")
+    steps = [e for e in STEPS_83 if any(r["eps"] == e for r in fine)]
+    med = [statistics.median(max(r["error"], 1e-17) for r in fine if r["eps"] == e) for e in steps]
+    worst = [max(max(r["error"], 1e-17) for r in fine if r["eps"] == e) for e in steps]
+    ax.loglog(steps, med, "o-", color="tab:blue", label="median over the variants")
+    ax.loglog(steps, worst, "s--", color="tab:red", label="worst variant (that assembles)")
+    ax.set_xlabel("virtual displacement ε (m or rad of q)")
+    ax.set_ylabel("relative error of the unknown (P, M, Q, c, h)")
+    ax.set_title(
+        f"8.3: finite differences vs first-order virtual work ({len(case['variants'])} variants)"
+    )
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def solve_times(task_id: str, variants: list[str] | None) -> dict:  # type: ignore[type-arg]
     """Time answer_key per variant in this (warm-import) process, caches cleared first."""
     from dynagrade.tasks.registry import get_task
@@ -223,12 +295,14 @@ def main(argv: list[str] | None = None) -> int:
              lagrange_case("stiff", STIFF_B, runs, tolerances)]  # fmt: skip
     summary["lagrange"] = cases
     summary["vibration"] = vibration_case("example", runs)
+    summary["statics"] = statics_case(runs, args.quick)
     quick_ids = ["example", "1"] if args.quick else None
     summary["solve_times"] = {t: solve_times(t, quick_ids) for t in ("8.3", "8.5", "8.6")}
     (args.out / "dynamics.json").write_text(json.dumps(summary, indent=1), encoding="utf-8")
     try:
         chart_86(cases, args.out / "speed_accuracy_86.png")
         chart_85(summary["vibration"], args.out / "speed_accuracy_85.png")
+        chart_83(summary["statics"], args.out / "speed_accuracy_83.png")
     except ImportError:
         print("matplotlib missing (pip install -e .[bench]): no charts")
     for case in cases:
@@ -243,6 +317,17 @@ def main(argv: list[str] | None = None) -> int:
     for r in vib["rows"]:
         print(f"  {r['method']:>12} a={r['amplitude']} rtol={r['rtol']} "
               f"{r['time_s'] * 1e3:.2f} ms gap {r['error']:.1e}")  # fmt: skip
+    st = summary["statics"]
+    print(f"\n8.3 finite differences vs virtual work, {len(st['variants'])} variants")
+    for eps in STEPS_83:
+        at = [r for r in st["rows"] if r["eps"] == eps]
+        errs = [r["error"] for r in at if math.isfinite(r["error"])]
+        times = [r["time_s"] for r in at if math.isfinite(r["error"])]
+        failed = len(at) - len(errs)
+        print(f"  eps {eps:.0e}: median error {statistics.median(errs):.1e}, worst {max(errs):.1e}, "
+              f"median time {statistics.median(times) * 1e3:.2f} ms, {failed} cannot move that far")  # fmt: skip
+    first = [r["time_s"] for r in st["rows"] if r["eps"] is None]
+    print(f"  first-order virtual work: median time {statistics.median(first) * 1e3:.2f} ms")
     for t, s in summary["solve_times"].items():
         print(f"\n{t}: {len(s['per_variant_s'])} keys in {s['total_s']:.2f} s "
               f"(median {s['median_s']:.3f} s per variant)")  # fmt: skip

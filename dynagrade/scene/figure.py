@@ -32,6 +32,7 @@ from xml.sax.saxutils import escape
 import sympy as sp
 
 from dynagrade.scene.connections import (
+    Attached,
     Carried,
     CrankSlider,
     End,
@@ -66,11 +67,15 @@ class Shape:
 
 @dataclass(frozen=True)
 class Surface:
-    """A hatched line from ``ends[0]`` to ``ends[1]``, ticks towards ``side``; its angle label."""
+    """A hatched line from ``ends[0]`` to ``ends[1]``, ticks towards ``side``; its angle label.
+
+    ``moving``: the face of a moving body (a cart's deck, a slot): a plain double line, not the
+    hatching of the fixed ground."""
 
     ends: tuple[Pt, Pt]
     side: Pt
     label: str
+    moving: bool = False
 
 
 @dataclass(frozen=True)
@@ -153,6 +158,8 @@ class _World:
     rods: dict[str, tuple[Pt, Pt]]
     pins: list[Pt]
     theta: dict[str, float] | None = None
+    carried: frozenset[str] = frozenset()
+    """Bodies whose line belongs to a moving body (a slot, a cart's deck): not ground."""
 
 
 def _point(ev: _Eval, w: _World, body: str, radius: object, at: str | float | int) -> Pt:
@@ -165,7 +172,9 @@ def _point(ev: _Eval, w: _World, body: str, radius: object, at: str | float | in
 
 def _world(model: Model, ev: _Eval) -> _World:
     full = {n: tuple(ev(c) for c in p) for n, p in model.poses.items()}
-    w = _World({n: (p[0], p[1]) for n, p in full.items()}, {}, {}, {}, {}, [])
+    carried = frozenset(c.body for c in model.scene.connections
+                        if isinstance(c, (Slides, Rolls)) and c.carrier is not None)  # fmt: skip
+    w = _World({n: (p[0], p[1]) for n, p in full.items()}, {}, {}, {}, {}, [], carried=carried)
     w.theta = {n: p[2] for n, p in full.items()}
     along: dict[str, float] = {}  # a rod welded to a cage: the direction of its offset
     for c in model.scene.connections:
@@ -246,6 +255,12 @@ def _anchor(base: Pt, d: Pt, box: tuple[float, float, float, float]) -> Pt:
     return _add(base, d, 0.25 * span)
 
 
+def _surface_bodies(w: _World) -> list[str]:
+    """Return the body of each surface :func:`_surfaces` draws, in its order."""
+    return [n for n, (e, rolling, _) in w.lines.items()
+            if rolling is not None or (n not in w.radius and abs(e[0]) > 1e-6)]  # fmt: skip
+
+
 def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str, bool]]:
     """Return the slide/roll surfaces (world ends, ground side, angle label, under a box)."""
     out: list[tuple[Pt, Pt, Pt, str, bool]] = []
@@ -276,7 +291,7 @@ def layout(
     core = [*w.pose.values(), *(p for r in w.rods.values() for p in r), *w.pins]
     core += [_add(w.pose[n], d, r) for n, r in w.radius.items() for d in ((1, 1), (-1, -1))]
     core += [p for seg in raw for p in seg[2:4] if p is not None]
-    springs = [f for f in model.scene.forces if isinstance(f, Spring)]
+    springs = [f for f in model.scene.forces if isinstance(f, Spring) and f.drawn]
     tips = [_point(ev, w, f.body, f.radius, f.at) for f in springs]
     core += tips
     core += [_point(ev, w, f.to, f.to_radius, f.to_angle) for f in springs if f.to is not None]
@@ -341,10 +356,12 @@ def layout(
             tilt = 0.0 if level else 90 - (math.degrees(math.atan2(e[1], e[0])) + 90) % 180
             shapes[b.name] = Shape("box", c, tilt=tilt)
     surfaces = []
+    moving = {(t[0], t[1]) for t, name in zip(surf, _surface_bodies(w), strict=True)
+              if name in w.carried}  # fmt: skip
     for p, p2, (nx, ny), label, boxed in surf:
         shift = BOX[1] / 2 if boxed else 0.0
         ends = (_add(px(p), (nx, -ny), shift), _add(px(p2), (nx, -ny), shift))
-        surfaces.append(Surface(ends, (nx, -ny), label))
+        surfaces.append(Surface(ends, (nx, -ny), label, moving=(p, p2) in moving))
     arrows: list[Any] = []
     couples: list[Any] = []
     for force in model.scene.forces:
@@ -551,8 +568,17 @@ def draw(
     lay = layout(model, values, q, notes=len(notes))
     names = {b.name: (labels or {}).get(b.name, b.name) for b in model.scene.bodies}
     out = [f"<title>{escape(model.scene.title)}</title>"]
+    for link in model.scene.connections:  # a hanger or bracket: thin line between the centres
+        if isinstance(link, Attached) and link.body in lay.shapes and link.to in lay.shapes:
+            a, b = lay.shapes[link.body].centre, lay.shapes[link.to].centre
+            if math.hypot(a[0] - b[0], a[1] - b[1]) > 1.0:
+                out.append(_line(a, b, 0.8))
     for s in lay.surfaces:
-        out += [_hatch(*s.ends, s.side), _incline(s)]
+        if s.moving:
+            inner = (_add(s.ends[0], s.side, 3), _add(s.ends[1], s.side, 3))
+            out += [_line(*s.ends, 1.2), _line(*inner, 0.6), _incline(s)]
+        else:
+            out += [_hatch(*s.ends, s.side), _incline(s)]
     circles = {n: s for n, s in lay.shapes.items() if s.kind == "circle"}
     lines = [(a, b) for _, _, a, b in lay.segments]
     lines += [sh.ends for sh in lay.shapes.values() if sh.ends] + [s.ends for s in lay.surfaces]

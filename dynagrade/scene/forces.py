@@ -109,6 +109,9 @@ class Spring(Record):
     to_radius: Num | None = None
     to_angle: Num = 0
     static_extension: Num | None = None
+    drawn: bool = True
+    """``false`` for a spring that models something else (the hanging part of a heavy thread,
+    a potential c λ²/2 of negative stiffness): it is not drawn as a spring."""
 
 
 Force = Annotated[

@@ -472,14 +472,22 @@ class FiniteDifferenceWork:
 def _newton(
     kin: Kinematics, qv: float, z0: np.ndarray, tol: float = 1e-15
 ) -> tuple[np.ndarray, float]:
-    """Return z at q = qv by Newton on the nonlinear residuals from the drawing z0."""
+    """Return z at q = qv by Newton on the nonlinear residuals from the drawing z0; raise
+    StaticsError when the mechanism cannot be moved that far (it leaves its assembly)."""
     z = z0.copy()
-    for _ in range(60):
-        r = kin.residual(z, qv)
-        if np.max(np.abs(r)) < tol:
-            break
-        z = z - np.linalg.solve(kin.jacobian(z, qv), r)
-    return z, float(np.max(np.abs(kin.residual(z, qv))))
+    with np.errstate(invalid="ignore"):
+        for _ in range(60):
+            r = kin.residual(z, qv)
+            if np.max(np.abs(r)) < tol:
+                break
+            try:
+                z = z - np.linalg.solve(kin.jacobian(z, qv), r)
+            except np.linalg.LinAlgError as exc:
+                raise StaticsError(f"the mechanism cannot be moved to q = {qv:g}: {exc}") from exc
+        left = float(np.max(np.abs(kin.residual(z, qv))))
+    if not math.isfinite(left):
+        raise StaticsError(f"the mechanism cannot be moved to q = {qv:g}: it comes apart")
+    return z, left
 
 
 def finite_difference_work(
@@ -563,12 +571,12 @@ def finite_difference_work(
 
 
 def solve_by_finite_differences(
-    model: DrawnModel, unknown: str, values: Mapping[str, float]
+    model: DrawnModel, unknown: str, values: Mapping[str, float], eps: float = EPS
 ) -> float:
     """Return the unknown (SI) that makes the finite-difference work vanish: the central work is
     linear in it, so two evaluations (unknown = 0 and 1) give the root exactly."""
-    w0 = finite_difference_work(model, {**values, unknown: 0.0}).central
-    w1 = finite_difference_work(model, {**values, unknown: 1.0}).central
+    w0 = finite_difference_work(model, {**values, unknown: 0.0}, eps).central
+    w1 = finite_difference_work(model, {**values, unknown: 1.0}, eps).central
     if w1 == w0:
         raise StaticsError(f"scene {model.scene.title!r}: {unknown} does no virtual work")
     return -w0 / (w1 - w0)

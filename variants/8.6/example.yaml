@@ -72,4 +72,5 @@ scene:
     - {kind: couple, body: "6", moment: M}
     - {kind: viscous, body: "5", b: b}
     # The hanging part of thread 3 (length l0 + x1, weight m3 g/L per metre).
-    - {kind: spring, name: thread, body: "1", c: -m3*g/L, angle: 270, static_extension: l0}
+    - {kind: spring, name: thread, body: "1", c: -m3*g/L, angle: 270, static_extension: l0,
+       drawn: false}

@@ -293,14 +293,15 @@ class Task83(EngineTask):
         """Return what the sheet shows: the row, the assumed values, the configuration."""
         variant, _ = _model(scene)
         row = table(scene.parent)[variant.variant]
-        data = [DataRow(symbol=k, text=f"{v} cm") for k, v in row.dimensions.items()]
-        data += [DataRow(symbol=k, text=v.replace("*", "·"), note="as the table gives it")
+        data = [DataRow(symbol=k, text=f"{_number(v)} cm") for k, v in row.dimensions.items()]
+        data += [DataRow(symbol=k, text=_dot(v), note="as the table gives it")
                  for k, v in row.relations.items()]  # fmt: skip
         data += [DataRow(symbol=k, text=f"{v}°") for k, v in row.angles.items()]
-        data += [DataRow(symbol=n, text=f"{getattr(row, n)} {UNITS[n].replace('*', '·')}")
+        data += [DataRow(symbol=n, text=f"{_number(getattr(row, n))} {_dot(UNITS[n])}")
                  for n in FORCES if getattr(row, n) is not None]  # fmt: skip
         for name, a in variant.assumed.items():
-            text = f"{a.value} {a.unit}".strip().replace("*", "·")
+            value = _number(a.value) if isinstance(a.value, (int, float)) else _dot(a.value)
+            text = f"{value} {_dot(a.unit)}".strip()
             data.append(DataRow(symbol=name, text=text, note=f"assumed: {a.why}"))
         plane = ("vertical plane: the weights do work" if row.vertical
                  else "horizontal plane: the weights do no work")  # fmt: skip
@@ -411,3 +412,15 @@ def check_file(path: Path) -> list[Check]:
 
 TASK = Task83(VARIANTS_DIR, SceneHooks(_model, table, values, check_file))
 __all__ = ["TASK", "answer_value", "check_file", "solve", "table", "values"]
+
+
+def _number(value: object) -> str:
+    """Print 30.0 as 30 and 2.5 as 2.5 (the sheet's data are as the table writes them)."""
+    if isinstance(value, float) and value.is_integer():
+        return str(int(value))
+    return str(value)
+
+
+def _dot(text: str) -> str:
+    """Print a product with a centred dot and a power with ^ (never '··')."""
+    return text.replace("**", "^").replace("*", "·")

@@ -65,10 +65,13 @@ class Task86(EngineTask):
         for n, label in (("P", "forces"), ("M", "moments")):
             if getattr(row, n):
                 data.append(DataRow(symbol=label, text=", ".join(getattr(row, n))))
-        for n, label in (("f", "f"), ("b", "b")):
+        for n, label, note in (("f", "friction coefficient", "sliding friction f N"),
+                               ("b", "viscosity", "R = −b v, v relative to body 2")):  # fmt: skip
             cell = getattr(row, n)
-            if cell is not None:
-                data.append(DataRow(symbol=label, text=cell))
+            if cell == "0":
+                data.append(DataRow(symbol=label, text="0", note="the table gives none"))
+            elif cell is not None:
+                data.append(DataRow(symbol=label, text=cell, note=note))
         (a, b), (c, d) = row.initial()
         q1, q2 = row.coordinates()
         data.append(DataRow(symbol="q1, q2", text=f"{q1}, {q2}", note=f"table: {row.q1}, {row.q2}"))
@@ -77,7 +80,7 @@ class Task86(EngineTask):
         for name, meaning in variant.letters.items():
             data.append(DataRow(symbol=name, text=name, note=meaning))
         for name, assumed in variant.assumed.items():
-            text = f"{assumed.value} {'°' if assumed.unit == 'deg' else ''}".strip()
+            text = f"{assumed.value}{'°' if assumed.unit == 'deg' else ''}"
             data.append(DataRow(symbol=name, text=text, note=f"assumed: {assumed.why}"))
         assumptions = list(variant.assumptions)
         if sol.direction is not None:
