@@ -89,7 +89,9 @@ def solve(
             for equation in a.equations:
                 typer.echo(f"    {equation}")
         else:
-            typer.echo(f"  {a.label} = {a.expr}   ({a.variable} and the result in {a.unit})")
+            units = (f"t in s, result in {a.unit}" if a.variable == "t"
+                     else f"{a.variable} and the result in {a.unit}")  # fmt: skip
+            typer.echo(f"  {a.label} = {a.expr}   ({units})")
     for step in key.steps:
         typer.echo(f"    {step.text}")
 
