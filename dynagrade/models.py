@@ -104,6 +104,8 @@ class EquationsAnswer(Record):
     coordinates: tuple[str, ...]
     parameters: dict[str, tuple[float, float]]
     state_ranges: dict[str, tuple[float, float]]
+    mistakes: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Named wrong systems (``inertia-forgotten`` …) a submission is matched against when wrong."""
     tolerance: Tolerance = Tolerance()
     weight: float = Field(default=1.0, gt=0.0)
 

@@ -171,3 +171,23 @@ def test_friction_that_holds_is_reported_not_given_a_sense(tmp_path: Path) -> No
     checks = check_file(tmp_path / "v29.yaml")
     assert [c.name for c in checks if not c.ok] == ["equations formed"]
     assert "friction holds body 1" in checks[0].message
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_a_classic_mistake_is_named(variant: str) -> None:
+    """Each mistake model the key carries (wheels' inertia, friction or viscosity forgotten,
+    viscosity on the absolute velocity) is recognised when a student makes it."""
+    key = answers(path(variant))["equations"]
+    assert isinstance(key, EquationsAnswer)
+    for name, system in key.mistakes.items():
+        verdict = compare_equations(key, "; ".join(system))
+        assert (verdict.status, verdict.mistake) == ("wrong", name)
+    assert compare_equations(key, "; ".join(key.equations)).mistake is None
+
+
+def test_the_example_names_the_forgotten_wheel_inertia() -> None:
+    key = answers(path("example"))["equations"]
+    assert isinstance(key, EquationsAnswer)
+    assert {"inertia-forgotten", "viscosity-forgotten"} <= set(key.mistakes)
+    verdict = compare_equations(key, "; ".join(key.mistakes["inertia-forgotten"]))
+    assert "rotational inertia" in verdict.message

@@ -75,6 +75,19 @@ _TYPOGRAPHIC = str.maketrans({"′": "'", "’": "'", "″": "''"})
 _SEPARATORS = re.compile(r"[;\n\r]")
 
 
+MISTAKE_HINTS = {
+    "inertia-forgotten": (
+        "your equations match the wheels' rotational inertia left out — include J ω²/2 in T"
+    ),
+    "friction-forgotten": "your equations match the result without friction — include f N",
+    "viscosity-forgotten": "your equations match the result without the viscous force −b v",
+    "viscosity-absolute": (
+        "your equations match −b v with the absolute velocity — v is relative to body 2"
+    ),
+}
+"""What the feedback says when a wrong system matches a named mistake."""
+
+
 # --------------------------------------------------------------------------- notation
 
 
@@ -359,7 +372,20 @@ def compare_equations(answer: EquationsAnswer, raw: object) -> Verdict:
         f"the acceleration {coordinates[column]}'' implied by your equations differs from the "
         f"reference by more than {tol.rel * 100:g} % at {_describe_state(answer, env, sample)}"
     )
-    return reply("wrong", "wrong-value", message)
+    verdict_ = reply("wrong", "wrong-value", message)
+    for name, system in answer.mistakes.items():
+        try:
+            m_matrix, m_rhs = _linear_system("\n".join(system), coordinates, parameters)
+        except (AnswerInvalid, _Rejected):
+            continue  # a mistake model that cannot be read is not offered
+        implied, ok, regular_ = implied_accelerations(m_matrix, m_rhs, env)
+        if not (ok & regular_).all():
+            continue
+        bound_m = np.maximum(tol.rel * np.abs(implied), floor) * (1.0 + BOUNDARY_SLACK)
+        if not (np.abs(student - implied) > bound_m).any():
+            hint = MISTAKE_HINTS.get(name, f"your equations match the mistake '{name}'")
+            return verdict_.model_copy(update={"mistake": name, "message": f"{message}; {hint}"})
+    return verdict_
 
 
 def _describe_state(answer: EquationsAnswer, env: Mapping[str, np.ndarray], index: int) -> str:

@@ -9,7 +9,7 @@ checked to agree).  The equations hold while that sense lasts, which the sheet s
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +20,7 @@ from dynagrade.grading.equations import ACCELERATION_SUFFIX, VELOCITY_SUFFIX, st
 from dynagrade.models import Answer, EquationsAnswer, ExpressionAnswer, Tolerance
 from dynagrade.scene.connections import Rolls, Slides
 from dynagrade.scene.expressions import angle
-from dynagrade.scene.forces import Friction
+from dynagrade.scene.forces import Friction, Viscous
 from dynagrade.scene.lagrange import (
     EquationsOfMotion,
     NoClosedFormError,
@@ -29,7 +29,7 @@ from dynagrade.scene.lagrange import (
     equations_of_motion,
     linear_system,
 )
-from dynagrade.scene.model import G, Model
+from dynagrade.scene.model import G, Model, Scene
 from dynagrade.tasks.t86.scene import (
     ANGULAR,
     Row,
@@ -209,6 +209,50 @@ def equation_texts(sol: Solution) -> tuple[str, ...]:
     return tuple(out)
 
 
+def mistaken_scenes(variant: Variant) -> dict[str, Scene]:
+    """Return the scene as a student with a classic mistake would see it, by mistake name.
+
+    ``inertia-forgotten``: wheels (disks, rings, gyration radii) as points; ``friction-
+    forgotten`` / ``viscosity-forgotten``: those forces left out; ``viscosity-absolute``: the
+    relative viscous force taken on the absolute velocity of body 1.
+    """
+    scene = variant.scene
+    out: dict[str, Scene] = {}
+    if any(b.shape in ("disk", "ring", "gyration") for b in scene.bodies):
+        points = tuple(b.model_copy(update={"shape": "point"})
+                       if b.shape in ("disk", "ring", "gyration") else b for b in scene.bodies)  # fmt: skip
+        out["inertia-forgotten"] = scene.model_copy(update={"bodies": points})
+    for name, kind in (("friction-forgotten", Friction), ("viscosity-forgotten", Viscous)):
+        kept = tuple(f for f in scene.forces if not isinstance(f, kind))
+        if len(kept) < len(scene.forces):
+            out[name] = scene.model_copy(update={"forces": kept})
+    if any(isinstance(f, Viscous) and f.to is not None for f in scene.forces):
+        absolute = tuple(f.model_copy(update={"to": None}) if isinstance(f, Viscous) else f
+                         for f in scene.forces)  # fmt: skip
+        out["viscosity-absolute"] = scene.model_copy(update={"forces": absolute})
+    return out
+
+
+def mistakes(path: Path, sol: Solution) -> dict[str, tuple[str, ...]]:
+    """Return the equations each mistake produces, where they differ from the right ones and
+    still determine the accelerations."""
+    variant, model = model_of(path)
+    subs = substitutions(variant, sol.row, model)
+    zero = {s: 0.1 for s in (*model.q, *model.qd)}
+    right = np.array([float(e.subs(zero).subs(sol.numbers)) for e in (*sol.eom.mass, *sol.eom.rhs)])
+    out = {}
+    for name, scene in mistaken_scenes(variant).items():
+        wrong = _substituted(equations_of_motion(Model(scene), sol.direction), subs)
+        mass = np.array(wrong.mass.subs(zero).subs(sol.numbers), dtype=float)
+        if abs(np.linalg.det(mass)) < 1e-12 * max(np.abs(mass).max(), 1e-300) ** len(model.q):
+            continue  # the mistaken system does not determine the accelerations
+        got = np.array([float(e.subs(zero).subs(sol.numbers)) for e in (*wrong.mass, *wrong.rhs)])
+        if np.allclose(got, right, rtol=1e-9, atol=1e-12):
+            continue  # this mistake changes nothing here
+        out[name] = equation_texts(replace(sol, eom=wrong))
+    return out
+
+
 def _ranges(sol: Solution, names: set[str]) -> dict[str, tuple[float, float]]:
     low, high = PARAMETER_SPREAD
     out: dict[str, tuple[float, float]] = {}
@@ -245,6 +289,7 @@ def answers(path: Path) -> dict[str, Answer]:
             coordinates=coords,
             parameters=_ranges(sol, letters),
             state_ranges=states,
+            mistakes=mistakes(path, sol),
             tolerance=tol.get("equations", Tolerance()),
         )
     }
