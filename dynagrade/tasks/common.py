@@ -7,9 +7,12 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
+from pydantic import BaseModel
+
+R = TypeVar("R", bound=BaseModel)
 
 
 @dataclass(frozen=True)
@@ -123,3 +126,44 @@ class EngineTask:
     def check(self, scene: Path) -> list[Any]:
         """Run the task's mechanical checks on a variant file."""
         return self.hooks.check(scene)
+
+
+def resolve(
+    pending: Mapping[str, str | float],
+    known: Mapping[str, float],
+    units: Mapping[str, str],
+    where: str,
+) -> dict[str, float]:
+    """Return values that may refer to each other (assumed radii, the row's relations) in SI.
+
+    A number is taken in its unit (``cm`` → m); an expression is evaluated once every name it
+    uses is known, so the order of the data does not matter; a circle is an error.
+    """
+    from dynagrade.expr import parse
+
+    out: dict[str, float] = dict(known)
+    left = dict(pending)
+    while left:
+        ready = {}
+        for name, raw in left.items():
+            if not isinstance(raw, str):
+                ready[name] = float(raw) * {"cm": 0.01}.get(units.get(name, ""), 1.0)
+                continue
+            expr = parse(raw, set(out) | set(left))
+            if expr.variables <= set(out):
+                ready[name] = float(expr.evaluate(out))
+        if not ready:
+            raise ValueError(f"{where}: values refer to each other in a circle: {sorted(left)}")
+        out |= ready
+        left = {k: v for k, v in left.items() if k not in ready}
+    return {k: v for k, v in out.items() if k in pending}
+
+
+def load_record(path: Path, record: type[R]) -> R:
+    """Read a YAML file into a record; an error names the file and the field."""
+    from dynagrade.models import describe_validation
+
+    try:
+        return record.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
+    except (OSError, yaml.YAMLError, ValueError) as exc:
+        raise ValueError(f"{path}: {describe_validation(exc)}") from exc

@@ -33,7 +33,6 @@ from dynagrade.models import (
     Record,
     SheetData,
     Tolerance,
-    describe_validation,
 )
 from dynagrade.scene.connections import CrankSlider
 from dynagrade.scene.expressions import value
@@ -48,7 +47,14 @@ from dynagrade.scene.statics import (
     kinematic_parameters,
     solve_equilibrium,
 )
-from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
+from dynagrade.tasks.common import (
+    EngineTask,
+    SceneHooks,
+    differing,
+    load_record,
+    resolve,
+    scene_digest,
+)
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Assumed
 
@@ -135,27 +141,12 @@ def values(
     pending: dict[str, str | float] = {n: a.value for n, a in variant.assumed.items()}
     units = {n: a.unit for n, a in variant.assumed.items()}
     pending |= {n: overrides.get(n, text) for n, text in row.relations.items()}
-    while pending:
-        ready = {}
-        for name, raw in pending.items():
-            if not isinstance(raw, str):
-                ready[name] = float(raw) * {"cm": 0.01}.get(units.get(name, ""), 1.0)
-                continue
-            expr = parse(raw, set(out) | set(pending))
-            if expr.variables <= set(out):
-                ready[name] = float(expr.evaluate(out))
-        if not ready:
-            raise ValueError(f"{where}: values refer to each other in a circle: {sorted(pending)}")
-        out |= ready
-        pending = {k: v for k, v in pending.items() if k not in ready}
+    out |= resolve(pending, out, units, where)
     return out
 
 
 def _load(path: Path) -> Variant:
-    try:
-        variant = Variant.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
-    except (OSError, yaml.YAMLError, ValueError) as exc:
-        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    variant = load_record(path, Variant)
     row = table(path.parent).get(variant.variant)
     if row is None:
         raise ValueError(f"{path}: variant {variant.variant!r} has no row in table.yaml")

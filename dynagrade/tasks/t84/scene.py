@@ -16,7 +16,9 @@ import yaml
 
 from dynagrade.constants import MASS_UNIT_KG
 from dynagrade.constants import g as G_SI
+from dynagrade.expr import parse
 from dynagrade.models import Record
+from dynagrade.tasks.common import resolve
 from dynagrade.tasks.t82.scene import Variant
 
 VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.4"
@@ -59,8 +61,6 @@ def values(
     ``overrides`` replace row values before anything derived from them is worked out.
     """
     overrides = overrides or {}
-    from dynagrade.expr import parse
-
     where = f"task 8.4, variant {variant.variant}"
     out: dict[str, float] = {"g": g} | _row_plain(row, g)
     out |= {k: v for k, v in overrides.items() if k not in ("i2", "i3")}
@@ -72,19 +72,7 @@ def values(
         text = getattr(row, col)
         if text is not None:
             pending[name] = overrides.get(name, text)
-    while pending:
-        ready = {}
-        for name, raw in pending.items():
-            if not isinstance(raw, str):
-                ready[name] = float(raw) * {"cm": 0.01}.get(units.get(name, ""), 1.0)
-                continue
-            expr = parse(raw, set(out) | set(pending))
-            if expr.variables <= set(out):
-                ready[name] = float(expr.evaluate(out))
-        if not ready:
-            raise ValueError(f"{where}: values refer to each other in a circle: {sorted(pending)}")
-        out |= ready
-        pending = {k: v for k, v in pending.items() if k not in ready}
+    out |= resolve(pending, out, units, where)
     for name, relation in (row.supplementary_parsed or {}).items():
         want = float(parse(relation, set(out)).evaluate(out))
         if name not in out or abs(out[name] - want) > 1e-12 * max(1.0, abs(want)):

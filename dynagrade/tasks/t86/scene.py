@@ -18,10 +18,11 @@ import sympy as sp
 import yaml
 from pydantic import Field
 
-from dynagrade.models import Record, Tolerance, describe_validation
+from dynagrade.models import Record, Tolerance
 from dynagrade.scene.expressions import value
 from dynagrade.scene.model import Model
 from dynagrade.scene.model import Scene as EngineScene
+from dynagrade.tasks.common import load_record
 
 VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.6"
 MASSES = ("m1", "m2", "m3", "m4", "m5", "m6", "m7")
@@ -128,10 +129,7 @@ def horizontal(directory: Path = VARIANTS_DIR) -> frozenset[str]:
 
 def load_variant(path: Path) -> Variant:
     """Read and validate a variant file; errors name the file and the field."""
-    try:
-        variant = Variant.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
-    except (OSError, yaml.YAMLError, ValueError) as exc:
-        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    variant = load_record(path, Variant)
     row = table(path.parent).get(variant.variant)
     if row is None:
         raise ValueError(f"{path}: field variant: {variant.variant!r} is not a row of Table 5")
