@@ -1,4 +1,4 @@
-"""Draw the figure of a task 8.1 variant from the solved scene, to scale, as a standalone SVG.
+"""Draw the figure of a task 8.1 variant from the solved scene, as a standalone SVG.
 
 The book's figures are lost, so the drawing is made from the same numbers the solver uses.
 World coordinates are the solver's (metres, origin at B, x right, y DOWN); the SVG keeps the
@@ -12,26 +12,41 @@ axis directions and only scales (uniformly) and shifts::
            |       .           |  h
            y          C  ------'
 
-Givens are labelled with their value (``α = 30°``), asked quantities with ``= ?``, other solved
-quantities with their symbol only (the figure must not give answers away, beyond the scale).
+Scale only where it reads: when AB and the flight B -> C differ in size by more than
+:data:`SCHEMATIC_RATIO` (8.1 v10: a 2.5 m ramp beside d = 50 m; v11: l = 40 m beside d = 3 m)
+the ramp is drawn at its own scale (angles stay true, the flight stays to scale in itself) and
+the SVG carries ``data-scale="schematic"`` so that the sheet can say "figure not to scale".
+
+Every element carries the figure contract's ``data-role`` / ``data-name``
+(``dynagrade.figcheck``): the surfaces are supports, the sliding body (the motorcycle of
+scheme 3) the body, the velocities v_A, v_B, v_C, the path BC and the axes x, y at B are
+coordinates (the sense of motion), α and β angles, l, d, h, b dimensions.  Labels are placed last,
+each at the first free spot around its anchor (no label over a label or a line).  Givens are
+labelled with their value (``α = 30°``), asked quantities with ``= ?``, other solved quantities
+with their symbol only (the figure must not give answers away).
 """
 
 from __future__ import annotations
 
-import functools
 import itertools
 import math
 import re
-from dataclasses import dataclass
-from xml.sax.saxutils import escape
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from xml.sax.saxutils import escape, quoteattr
 
 from dynagrade.tasks.t81.equations import path_expression, sigma
-from dynagrade.tasks.t81.scene import QUANTITIES
+from dynagrade.tasks.t81.scene import PATH, QUANTITIES
 from dynagrade.tasks.t81.solver import Solution
 
-W, H = 480, 360
-ML, MR, MT, MB = 34, 92, 66, 40  # margins: right for the h dimension, top for d, bottom notes
+W, H = 560, 400
+ML, MR, MT, MB = 46, 110, 78, 58  # margins: right for h, top for the header and d, bottom notes
+FONT, SUB, SMALL = 13, 10, 12  # px: labels, their subscripts, header and notes (contract: >= 12)
+SCHEMATIC_RATIO = 3.0  # AB vs the flight's span beyond which true scale collapses a part
+DRAWN_RATIO = (0.55, 1.2)  # the drawn AB / flight span of a schematic figure
+PAD = 1.5  # px kept free around a label's estimated box
 Pt = tuple[float, float]
+Seg = tuple[Pt, Pt]
 
 
 def _n(v: float) -> str:
@@ -43,26 +58,40 @@ def _pts(*ps: Pt) -> str:
     return " ".join(f"{_n(x)},{_n(y)}" for x, y in ps)
 
 
+def _along(p: Pt, u: Pt, t: float, n: Pt = (0.0, 0.0), k: float = 0.0) -> Pt:
+    """Return p + t u + k n (px)."""
+    return p[0] + t * u[0] + k * n[0], p[1] + t * u[1] + k * n[1]
+
+
 @dataclass(frozen=True)
 class Layout:
-    """Key points of the drawing in SVG px; ``path`` is the Bézier B, control, end (or None)."""
+    """Key points of the drawing in SVG px; ``path`` is the Bézier B, control, end (or None).
+
+    ``scale`` (px per m) and ``origin`` (B) map the flight part; AB is drawn at ``ramp_scale``,
+    equal to ``scale`` unless the figure is ``schematic``.
+    """
 
     scale: float
+    ramp_scale: float
     origin: Pt
     points: dict[str, Pt]
     path: tuple[Pt, Pt, Pt] | None
     c1: float
     c2: float
-    surfaces: tuple[tuple[Pt, ...], ...]
+    surfaces: tuple[tuple[str, tuple[Pt, ...]], ...]
     notes: tuple[str, ...]
     u: Pt  # unit vector A -> B (y down)
 
+    @property
+    def schematic(self) -> bool:
+        return not math.isclose(self.scale, self.ramp_scale, rel_tol=1e-9)
+
     def px(self, x: float, y: float) -> Pt:
-        """Return the SVG point of the world point (x, y) in metres."""
+        """Return the SVG point of the world point (x, y) in metres (flight part)."""
         return self.origin[0] + self.scale * x, self.origin[1] + self.scale * y
 
     def world(self, p: Pt) -> Pt:
-        """Return the world point (m, y down from B) of an SVG point."""
+        """Return the world point (m, y down from B) of an SVG point (flight part)."""
         return (p[0] - self.origin[0]) / self.scale, (p[1] - self.origin[1]) / self.scale
 
 
@@ -92,70 +121,171 @@ def layout(solution: Solution) -> Layout:
     if length is None:
         length = max(x_end, 5.0)
         notes.append("l not determined: AB drawn at a nominal length")
-    w = {"A": (-length * u[0], -length * u[1]), "B": (0.0, 0.0)}
-    core = [w["A"], w["B"], (x_end, c1 * x_end + c2 * x_end**2)]
+    flight = [(0.0, 0.0), (x_end, c1 * x_end + c2 * x_end**2)]
     apex = -c1 / (2 * c2) if c2 else -1.0
     if 0 < apex < x_end:
-        core.append((apex, c1 * apex + c2 * apex**2))
-    span = max(max(p[i] for p in core) - min(p[i] for p in core) for i in (0, 1))
-    ext = 0.12 * span
-    surfaces: list[tuple[Pt, ...]] = [(w["A"], w["B"])]
+        flight.append((apex, c1 * apex + c2 * apex**2))
+    w: dict[str, Pt] = {"B": (0.0, 0.0)}
+    surfaces: list[tuple[str, tuple[Pt, ...]]] = []
+    span = max(max(p[i] for p in flight) - min(p[i] for p in flight) for i in (0, 1))
+    ext = 0.12 * max(span, length)
     if landing:
         d, h = v["d"], v["h"]
         w["C"] = (d, h)
-        top = min(p[1] for p in core)
+        top = min(p[1] for p in flight)
         if sc.target == "slope":
             be = v["beta"]
-            surfaces.append(((0.0, 0.0), (d + ext * math.cos(be), h + ext * math.sin(be))))
+            far = (d + 1.5 * ext * math.cos(be), h + 1.5 * ext * math.sin(be))
+            if re.search(r"\bBD\b", sc.picture):  # the picture names the plane's end D
+                w["D"] = far
+            surfaces.append(("BD", ((0.0, 0.0), far)))
         elif sc.target == "ground":
-            surfaces.append(((0.0, 0.0), (0.0, h), (d + ext, h)))
+            surfaces.append(("ground", ((0.0, 0.0), (0.0, h), (d + ext, h))))
         elif sc.target == "ditch":
             yb = h + max(0.35 * h, ext)
-            surfaces.append(((0.0, 0.0), (0.0, yb), (d, yb), (d, h), (d + ext, h)))
+            surfaces.append(("ditch", ((0.0, 0.0), (0.0, yb), (d, yb), (d, h), (d + ext, h))))
         elif sc.target == "wall":
             yg = h + max(0.2 * h, 0.5 * ext)
-            surfaces.append(((0.0, 0.0), (0.0, yg), (d, yg), (d, top - 0.5 * ext)))
+            surfaces.append(("wall", ((0.0, 0.0), (0.0, yg), (d, yg), (d, top - 0.5 * ext))))
         elif sc.target == "ledge":
             w["D"], w["E"] = (h / math.tan(v["beta"]), h), (0.0, h)
             yb = h + max(0.3 * h, ext)
-            surfaces.append(((0.0, 0.0), w["D"], (d, h), (d, yb), (d + ext, yb)))
-    flat = [p for s in surfaces for p in s] + core
+            surfaces.append(("ledge", ((0.0, 0.0), w["D"], (d, h), (d, yb), (d + ext, yb))))
+    part = flight + [p for _, s in surfaces for p in s]
+    span = max(max(p[i] for p in part) - min(p[i] for p in part) for i in (0, 1))
+    drawn = length  # AB's length in flight metres
+    if not (1 / SCHEMATIC_RATIO <= length / span <= SCHEMATIC_RATIO):
+        drawn = min(max(length / span, DRAWN_RATIO[0]), DRAWN_RATIO[1]) * span
+    w["A"] = (-drawn * u[0], -drawn * u[1])
+    flat = [*part, w["A"]]
     x0, x1 = min(p[0] for p in flat), max(p[0] for p in flat)
     y0, y1 = min(p[1] for p in flat), max(p[1] for p in flat)
-    mt = MT + (24 if sc.ramp == "up" else 0)  # room for v_B's label above a rising take-off
+    mt = MT + (26 if sc.ramp == "up" else 0)  # room for v_B above a rising take-off
     aw, ah = W - ML - MR, H - mt - MB
     s = min(aw / max(x1 - x0, 1e-9), ah / max(y1 - y0, 1e-9))
     origin = (ML + (aw - s * (x1 - x0)) / 2 - s * x0, mt + (ah - s * (y1 - y0)) / 2 - s * y0)
-    base = Layout(s, origin, {}, None, c1, c2, (), tuple(notes), u)
+    base = Layout(s, s * drawn / length, origin, {}, None, c1, c2, (), tuple(notes), u)
     points = {k: base.px(*p) for k, p in w.items()}
     path = None
     if has_path:
         ctrl = base.px(x_end / 2, c1 * x_end / 2)
-        path = (points["B"], ctrl, points.get("C", base.px(*core[2])))
-    surf = tuple(tuple(base.px(*p) for p in poly) for poly in surfaces)
-    return Layout(s, origin, points, path, c1, c2, surf, tuple(notes), u)
+        path = (points["B"], ctrl, points.get("C", base.px(*flight[1])))
+    surf = (
+        ("AB", (points["A"], points["B"])),
+        *((name, tuple(base.px(*p) for p in poly)) for name, poly in surfaces),
+    )
+    return Layout(s, base.ramp_scale, origin, points, path, c1, c2, surf, tuple(notes), u)
 
 
-# --------------------------------------------------------------------------- SVG helpers
+# --------------------------------------------------------------------------- labels
 
 
-def _text(p: Pt, text: str, anchor: str = "start", size: int = 12, cls: str = "") -> str:
-    """Return a <text>; ``v_A`` is set with a subscript A."""
+def _runs(text: str) -> list[tuple[str, bool]]:
+    """Split ``v_A = 3 m/s`` into runs (characters, is_subscript): v, A (sub), ' = 3 m/s'."""
     parts = re.split(r"_([A-Za-z0-9]+)", text)
-    body = escape(parts[0])
-    for k in range(1, len(parts), 2):
-        body += f'<tspan dy="3" font-size="{size * 3 // 4}">{escape(parts[k])}</tspan>'
-        body += f'<tspan dy="-3">{escape(parts[k + 1])}</tspan>' if parts[k + 1] else ""
-    c = f' class="{cls}"' if cls else ""
-    width = 0.58 * size * len(text.replace("_", ""))  # estimated, to keep the text on the canvas
-    lo = {"start": 0.0, "middle": width / 2, "end": width}[anchor]
-    x, y = _n(min(max(p[0], 2 + lo), W - 2 - width + lo)), _n(p[1])
-    return f'<text x="{x}" y="{y}" text-anchor="{anchor}" font-size="{size}"{c}>{body}</text>'
+    return [(p, k % 2 == 1) for k, p in enumerate(parts) if p]
 
 
-def _label(p: Pt, text: str) -> str:
-    """Return a point label (a plain one-letter text, for A, B, C, D, E)."""
-    return _text(p, text, "middle", 13, f"label-{text}")
+def text_width(text: str, size: float = FONT) -> float:
+    """Return the contract's estimated width: 0.6 * size per character, subscripts at 3/4 size."""
+    return sum(0.6 * (size * 3 // 4 if sub else size) * len(t) for t, sub in _runs(text))
+
+
+def _seg_hits_box(p: Pt, q: Pt, box: tuple[float, float, float, float]) -> bool:
+    """Return whether the segment p q meets the box (left, top, right, bottom): Liang-Barsky."""
+    x0, y0, x1, y1 = box
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    t0, t1 = 0.0, 1.0
+    for pk, qk in ((-dx, p[0] - x0), (dx, x1 - p[0]), (-dy, p[1] - y0), (dy, y1 - p[1])):
+        if pk == 0:
+            if qk < 0:
+                return False
+            continue
+        t = qk / pk
+        if pk < 0:
+            t0 = max(t0, t)
+        else:
+            t1 = min(t1, t)
+        if t0 > t1:
+            return False
+    return True
+
+
+DIRECTIONS = ((1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1), (1, 0), (-1, 0))
+
+
+@dataclass
+class Canvas:
+    """The SVG parts in paint order, the segments drawn so far and the labels' boxes."""
+
+    parts: list[str] = field(default_factory=list)
+    segments: list[Seg] = field(default_factory=list)
+    boxes: list[tuple[float, float, float, float]] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)
+
+    def group(self, role: str, name: str, body: str, *lines: Sequence[Pt]) -> None:
+        """Add a group of one role and name; ``lines`` are its polylines, kept clear of labels."""
+        self.parts.append(f"<g data-role={quoteattr(role)} data-name={quoteattr(name)}>{body}</g>")
+        for line in lines:
+            self.segments += list(itertools.pairwise(line))
+
+    def free(self, box: tuple[float, float, float, float]) -> bool:
+        x0, y0, x1, y1 = box[0] - PAD, box[1] - PAD, box[2] + PAD, box[3] + PAD
+        if x0 < 2 or y0 < 2 or x1 > W - 2 or y1 > H - 2:
+            return False
+        for b in self.boxes:
+            if x0 < b[2] and b[0] < x1 and y0 < b[3] and b[1] < y1:
+                return False
+        return not any(_seg_hits_box(p, q, (x0, y0, x1, y1)) for p, q in self.segments)
+
+    def label(
+        self,
+        name: str,
+        text: str,
+        at: Pt | Sequence[Pt],
+        prefer: Iterable[tuple[int, int]] = (),
+        gap: float = 4.0,
+        size: int = FONT,
+    ) -> None:
+        """Place ``text`` beside ``at`` (a point or candidate points, best first): the first free
+        spot, the preferred sides ((0, 0): centred on the point) of every candidate first."""
+        anchors: list[Pt] = [at] if isinstance(at[0], float | int) else list(at)  # type: ignore[list-item, arg-type]
+        w, h = text_width(text, size), float(size)
+        prefer = list(prefer)
+
+        def box(p: Pt, dx: int, dy: int, g: float) -> tuple[float, float, float, float]:
+            cx = p[0] + dx * (w / 2 + g)
+            cy = p[1] + dy * (h / 2 + g)
+            return (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+
+        spots = [box(p, dx, dy, gap) for p in anchors for dx, dy in prefer]
+        sides = list(dict.fromkeys([*prefer, *DIRECTIONS]))
+        for g in (gap, gap + 6, gap + 14, gap + 26, gap + 42):
+            spots += [box(anchors[0], dx, dy, g) for dx, dy in sides]
+        chosen = next((b for b in spots if self.free(b)), spots[0])
+        self.place(name, text, (chosen[0], chosen[3]), size)
+
+    def place(self, name: str, text: str, left_baseline: Pt, size: int = FONT) -> None:
+        """Put ``text`` with its box's left end at x and its baseline at y."""
+        x, y = left_baseline
+        self.boxes.append((x, y - size, x + text_width(text, size), y))
+        body = ""
+        for t, sub in _runs(text):
+            if sub:
+                body += f'<tspan dy="3" font-size="{size * 3 // 4}">{escape(t)}</tspan>'
+            else:
+                body += (
+                    f'<tspan dy="-3">{escape(t)}</tspan>'
+                    if body.endswith("</tspan>")
+                    else escape(t)
+                )
+        self.labels.append(
+            f'<text data-role="label" data-name={quoteattr(name)} x="{_n(x)}" y="{_n(y)}" '
+            f'font-size="{size}" text-anchor="start" fill="black" stroke="none">{body}</text>'
+        )
+
+
+# --------------------------------------------------------------------------- shapes
 
 
 def _line(p: Pt, q: Pt, width: float = 1.0, dash: str = "") -> str:
@@ -163,20 +293,26 @@ def _line(p: Pt, q: Pt, width: float = 1.0, dash: str = "") -> str:
     return f'<path d="M {_pts(p)} L {_pts(q)}" stroke-width="{width}"{d}/>'
 
 
-def _arrow(p: Pt, q: Pt, width: float = 1.3, head: float = 7.0) -> str:
-    """Return a line p -> q with a filled head at q."""
+def _head(p: Pt, q: Pt, head: float = 7.0) -> tuple[str, Pt, tuple[Pt, Pt, Pt]]:
+    """Return the filled head at q of an arrow p -> q, the shaft's end and the head's corners."""
     dx, dy = q[0] - p[0], q[1] - p[1]
     n = math.hypot(dx, dy) or 1.0
     ux, uy = dx / n, dy / n
     b = (q[0] - head * ux, q[1] - head * uy)
     h1 = (b[0] - 0.38 * head * uy, b[1] + 0.38 * head * ux)
     h2 = (b[0] + 0.38 * head * uy, b[1] - 0.38 * head * ux)
-    return _line(p, b, width) + f'<polygon points="{_pts(q, h1, h2)}" fill="black"/>'
+    return f'<polygon points="{_pts(q, h1, h2)}" fill="black" stroke="none"/>', b, (q, h1, h2)
 
 
-def _hatch(poly: tuple[Pt, ...], step: float = 7.0, size: float = 7.0) -> str:
+def _arrow(c: Canvas, role: str, name: str, p: Pt, q: Pt, width: float = 1.4) -> None:
+    """Add an arrow p -> q with a filled head at q."""
+    head, b, tri = _head(p, q)
+    c.group(role, name, _line(p, b, width) + head, (p, q), (*tri, tri[0]))
+
+
+def _hatch(poly: Sequence[Pt], step: float = 7.0, size: float = 6.0) -> tuple[str, list[Seg]]:
     """Return a surface line with ticks on the side (-uy, ux) of each segment (below, for x right)."""
-    ticks = []
+    ticks, segs = [], []
     for p, q in itertools.pairwise(poly):
         dx, dy = q[0] - p[0], q[1] - p[1]
         n = math.hypot(dx, dy)
@@ -187,26 +323,16 @@ def _hatch(poly: tuple[Pt, ...], step: float = 7.0, size: float = 7.0) -> str:
         for k in range(int((n - 3) // step) + 1):
             a = (p[0] + ux * (3 + k * step), p[1] + uy * (3 + k * step))
             ticks.append(f"M {_pts(a)} l {_n(tx)},{_n(ty)}")
+            segs.append((a, (a[0] + tx, a[1] + ty)))
     line = f'<polyline points="{_pts(*poly)}" stroke-width="1.6" fill="none"/>'
-    return line + (f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>' if ticks else "")
+    return line + (f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>' if ticks else ""), segs
 
 
-def _dimension(p: Pt, q: Pt, p2: Pt, q2: Pt, text: str, below: bool = False) -> str:
-    """Return extension lines p -> p2, q -> q2 and the dimension line p2 <-> q2 with its text."""
-    out = [_line(p, p2, 0.6), _line(q, q2, 0.6)]
-    mid = ((p2[0] + q2[0]) / 2, (p2[1] + q2[1]) / 2)
-    out += [_arrow(mid, p2, 0.8, 6), _arrow(mid, q2, 0.8, 6)]
-    if abs(q2[0] - p2[0]) >= abs(q2[1] - p2[1]):
-        short = abs(q2[0] - p2[0]) < 7 * len(text)  # too short for its text: put it left
-        at = (
-            (min(p2[0], q2[0]) - 4, mid[1] + 4)
-            if short
-            else (mid[0], mid[1] + (14 if below else -4))
-        )
-        out.append(_text(at, text, "end" if short else "middle"))
-    else:
-        out.append(_text((mid[0] + 5, mid[1] + 4), text))
-    return "".join(out)
+def _arc_pts(c: Pt, r: float, a0: float, a1: float, n: int = 12) -> list[Pt]:
+    return [
+        (c[0] + r * math.cos(a0 + (a1 - a0) * k / n), c[1] + r * math.sin(a0 + (a1 - a0) * k / n))
+        for k in range(n + 1)
+    ]
 
 
 def _arc(c: Pt, r: float, a0: float, a1: float) -> str:
@@ -215,6 +341,19 @@ def _arc(c: Pt, r: float, a0: float, a1: float) -> str:
     q = (c[0] + r * math.cos(a1), c[1] + r * math.sin(a1))
     sweep = 1 if a1 > a0 else 0
     return f'<path d="M {_pts(p)} A {_n(r)} {_n(r)} 0 0 {sweep} {_pts(q)}" stroke-width="0.9"/>'
+
+
+def _dimension(
+    c: Canvas, name: str, text: str, p: Pt, q: Pt, p2: Pt, q2: Pt, side: tuple[int, int]
+) -> None:
+    """Add extension lines p -> p2, q -> q2, the dimension line p2 <-> q2 and its label."""
+    mid = ((p2[0] + q2[0]) / 2, (p2[1] + q2[1]) / 2)
+    h1, e1, t1 = _head(mid, p2, 6)
+    h2, e2, t2 = _head(mid, q2, 6)
+    main = _line(e1, e2, 0.8).replace("<path ", '<path class="dimension-line" ')
+    body = _line(p, p2, 0.6) + _line(q, q2, 0.6) + main + h1 + h2
+    c.group("dimension", name, body, (p, p2), (q, q2), (p2, q2), (*t1, t1[0]), (*t2, t2[0]))
+    c.label(name, text, mid, [side])
 
 
 def _qtext(solution: Solution, name: str) -> str:
@@ -231,18 +370,15 @@ def _qtext(solution: Solution, name: str) -> str:
         return f"{spec.label} = {value:.4g} {spec.si_unit}".rstrip()
     if name in scene.variant.nonzero:
         return f"{spec.label} ≠ 0"
-    for rel in scene.variant.relations:
-        if rel.partition("=")[0].strip() == name:
-            return rel.replace("*", "").replace(" ", "").replace("=", " = ")
     return spec.label
 
 
+def _relation_text(rel: str) -> str:
+    """Return ``v_B = 2*v_A`` as the figure prints it: ``v_B = 2v_A``."""
+    return rel.replace("*", "").replace(" ", "").replace("=", " = ")
+
+
 # --------------------------------------------------------------------------- drawing
-
-
-def _along(p: Pt, u: Pt, t: float, n: Pt = (0.0, 0.0), k: float = 0.0) -> Pt:
-    """Return p + t u + k n (px)."""
-    return p[0] + t * u[0] + k * n[0], p[1] + t * u[1] + k * n[1]
 
 
 def draw(solution: Solution) -> str:
@@ -250,113 +386,174 @@ def draw(solution: Solution) -> str:
     lay, v, scene = layout(solution), solution.values, solution.scene
     sc, pts, u, asked = scene.scheme, lay.points, lay.u, scene.variant.determine
     n = (-u[1], u[0])  # normal of AB, into the ground
-    A, B, q = pts["A"], pts["B"], functools.partial(_qtext, solution)
-    out = [f"<title>{escape(f'Task 8.1, variant {scene.variant.variant}: {sc.title}')}</title>"]
-    out += [_hatch(poly) for poly in lay.surfaces]
+    A, B = pts["A"], pts["B"]
+
+    def q(name: str) -> str:
+        return _qtext(solution, name)
+
+    c = Canvas()
+    title = f"Task 8.1, variant {scene.variant.variant}: {sc.title}"
+    for name, poly in lay.surfaces:
+        svg, ticks = _hatch(poly)
+        c.group("support", name, svg, poly)
+        c.segments += ticks
     ab = math.hypot(B[0] - A[0], B[1] - A[1])
-    short = ab < 70  # too short to carry its labels: their values go to the line "AB: ..."
-    info = [q("alpha")] if sc.ramp == "level" or short else []
-    info += [q(k) for k in ("l", "tau", "f", "v_A", "M") if q(k) != QUANTITIES[k].label]
-    info = [i for i in info if not (i.startswith("v_A") and v.get("v_A", 0.0) > 0 and not short)]
-    if lay.path:
-        b, c, e = lay.path
-        d = f"M {_pts(b)} Q {_pts(c)} {_pts(e)}"
-        out.append(f'<path class="path-BC" d="{d}" stroke-width="1.4" stroke-dasharray="6 4"/>')
-        mid = ((b[0] + 2 * c[0] + e[0]) / 4, (b[1] + 2 * c[1] + e[1]) / 4)
-        tags = [q("T")] if "T" in v or "T" in asked else []
-        tags += ["y(x) = ?"] if "path_BC" in asked else []
-        if math.hypot(e[0] - b[0], e[1] - b[1]) < 140:  # a short flight: tags in the header
-            tags = [t for t in tags if t != "T"]
-            info += ["BC: " + ", ".join(tags)] if tags else []
-        elif tags:
-            out.append(_text((mid[0] + 8, mid[1] - 8), ", ".join(tags)))
-    if sc.ramp != "level":  # alpha at A, between the horizontal and AB
-        r = min(28.0, 0.45 * ab)
-        out += [
-            _line(A, (A[0] + r + 14, A[1]), 0.6, "3 3"),
-            _arc(A, r, 0.0, math.atan2(u[1], u[0])),
-        ]
-        if short and u[1] < 0:  # right of A, below AB, sits v_A's label
-            out.append(_text((A[0] - 4, A[1] + 16), "α", "end"))
-        else:
-            out.append(_text((A[0] + r + 6, A[1] + (-5 if u[1] > 0 else 14)), q("alpha")))
-    vmax = max(v.get("v_A", 0.0), v.get("v_B", 0.0)) or 1.0
-    top = B[1] - 10  # room for the label B
-    if v.get("v_A", 0.0) > 0:  # on AB at A, its label on the ground side
-        tip = _along(A, u, min(44.0 * v["v_A"] / vmax, max(14.0, 0.6 * ab)))
-        anchor = "end" if n[0] < -0.2 else "start" if n[0] > 0.2 else "middle"
-        out += [
-            _arrow(A, tip, 1.8),
-            _text(_along(tip, n, 0, n, 16), "v_A" if short else q("v_A"), anchor),
-        ]
-    if v.get("v_B", 0.0) > 0:  # at B along AB, its label on the free side
-        tip = _along(B, u, max(18.0, 44.0 * v["v_B"] / vmax))
-        at = _along(tip, n, 0, n, -12)
-        out += [
-            _arrow(B, tip),
-            _text((at[0] + 2, at[1]), q("v_B"), "end" if n[0] > 0.2 else "start"),
-        ]
-        top = min(top, at[1] - 10)
-    if sc.drive:  # the motorcycle: a small body on AB, pushed by P
-        m = _along(A, (B[0] - A[0], B[1] - A[1]), 0.62, n, -6)
-        rot = f"rotate({_n(math.degrees(math.atan2(u[1], u[0])))} {_pts(m)})"
-        out.append(
-            f'<rect x="{_n(m[0] - 9)}" y="{_n(m[1] - 5)}" width="18" height="10" '
-            f'fill="white" stroke-width="1.2" transform="{rot}"/>'
+
+    # the sliding body on AB (scheme 3: the motorcycle, a cart on two wheels), pushed by P
+    m = _along(A, u, 0.42 * ab)
+    if sc.drive:
+        wheels = [_along(m, u, k, n, -4.5) for k in (-7.0, 7.0)]
+        frame = [_along(m, u, a, n, b) for a, b in ((-10, -8), (10, -8), (8, -16), (-6, -16))]
+        body = f'<polygon points="{_pts(*frame)}" fill="white" stroke-width="1.2"/>'
+        body += "".join(
+            f'<circle cx="{_n(w[0])}" cy="{_n(w[1])}" r="4.5" fill="white" stroke-width="1.2"/>'
+            for w in wheels
         )
-        e = _along(m, u, 40)
+        c.group("body", "motorcycle", body, (*frame, frame[0]))
+        c.segments += [
+            seg for w in wheels for seg in itertools.pairwise(_arc_pts(w, 4.5, 0, 2 * math.pi, 8))
+        ]
+        tail, tip = _along(m, u, 14, n, -11), _along(m, u, 50, n, -11)
         if v.get("P") != 0:  # P = 0: the engine is off, no force to draw
-            out.append(_arrow(_along(m, u, 10), e, 1.6))
-        out.append(_text(_along(e, n, 0, n, -12), q("P"), "end"))
+            _arrow(c, "force", "P", tail, tip, 1.6)
+        c.label("P", q("P"), tip, [(1, -1), (0, -1)])
+    else:
+        frame = [_along(m, u, a, n, b) for a, b in ((-8, 0), (8, 0), (8, -12), (-8, -12))]
+        c.group(
+            "body",
+            "body",
+            f'<polygon points="{_pts(*frame)}" fill="white" stroke-width="1.2"/>',
+            (*frame, frame[0]),
+        )
+
+    # the path B -> C with the sense of motion, and the landing velocity
+    if lay.path:
+        b, k, e = lay.path
+        curve: list[Pt] = [
+            ((1 - t) ** 2 * b[0] + 2 * t * (1 - t) * k[0] + t * t * e[0],
+             (1 - t) ** 2 * b[1] + 2 * t * (1 - t) * k[1] + t * t * e[1])
+            for t in (j / 24 for j in range(25))
+        ]  # fmt: skip
+        head, _, tri = _head(curve[11], curve[13], 8)
+        d = f"M {_pts(b)} Q {_pts(k)} {_pts(e)}"
+        c.group(
+            "coordinate",
+            PATH,
+            f'<path d="{d}" stroke-width="1.4" stroke-dasharray="6 4"/>{head}',
+            curve,
+            (*tri, tri[0]),
+        )
+    # axes x, y at B (the path's equation is y(x), x right, y down from B)
+    _arrow(c, "coordinate", "x", B, (B[0] + 58, B[1]), 1.0)
+    _arrow(c, "coordinate", "y", B, (B[0], B[1] + 58), 1.0)
+    # alpha at A, between the horizontal and AB
+    if sc.ramp != "level":
+        r = min(30.0, 0.3 * ab)
+        a1 = math.atan2(u[1], u[0])
+        c.group("angle", "alpha", _line(A, (A[0] + r + 14, A[1]), 0.6, "3 3") + _arc(A, r, 0.0, a1),
+                (A, (A[0] + r + 14, A[1])), _arc_pts(A, r, 0.0, a1))  # fmt: skip
+    # beta at B, between the horizontal (the x axis) and the face BD
+    if sc.target in ("slope", "ledge") and "C" in pts:
+        r = 40.0
+        c.group("angle", "beta", _arc(B, r, 0.0, v["beta"]), _arc_pts(B, r, 0.0, v["beta"]))
+    # velocities: v_A on AB at A (free side), v_B at B along AB, v_C at C along the path
+    va = v.get("v_A", 0.0)
+    if va > 0 or "v_A" in asked:
+        tail = _along(A, u, 4, n, -7)
+        tip_a = _along(A, u, min(46.0, 0.35 * ab), n, -7)
+        _arrow(c, "coordinate", "v_A", tail, tip_a, 1.8)
+    if lay.path:
+        tip_b = _along(B, u, 46)
+        _arrow(c, "coordinate", "v_B", B, tip_b)
+    if "C" in pts and lay.path:
+        C = pts["C"]
+        slope = lay.c1 + 2 * lay.c2 * v["d"]
+        tip_c = _along(C, (1 / math.hypot(1, slope), slope / math.hypot(1, slope)), 34)
+        _arrow(c, "coordinate", "v_C", C, tip_c)
+
+    # dimensions: l along AB on the ground side (above AB when AB is level), d above, h right, b
+    side = -1 if sc.ramp == "level" else 1
+    off = 22.0 * side
+    _dimension(c, "l", q("l"), A, B, _along(A, n, 0, n, off), _along(B, n, 0, n, off),
+               (round(math.copysign(1, n[0] * side)) if abs(n[0]) > 0.3 else 0, 1 if side > 0 else -1))  # fmt: skip
     if "C" in pts:
         C = pts["C"]
-        right = max(p[0] for poly in lay.surfaces for p in poly) + 16
-        out.append(_dimension(B, C, (right, B[1]), (right, C[1]), q("h")))
-        apex = -lay.c1 / (2 * lay.c2) if lay.c1 < 0 else 0.0
-        top = min(top, lay.px(apex, lay.c1 * apex + lay.c2 * apex**2)[1])
-        if sc.target == "wall":
-            top = min(top, lay.surfaces[-1][-1][1])
-        y = max(top - 14, 34.0)
-        out.append(_dimension(B, C, (B[0], y), (C[0], y), q("d")))
-        if sc.target in ("slope", "ledge"):  # beta at B; its label beside the arc's start
-            r = 40.0
-            out += [_line(B, (B[0] + r + 14, B[1]), 0.6, "3 3"), _arc(B, r, 0.0, v["beta"])]
-            up = sc.ramp == "up"  # inside the angle; else outside it, below BD (v_B is inside)
-            tilt = v["beta"] / 2 if up else v["beta"] + 0.2
-            spot = _along(B, (math.cos(tilt), math.sin(tilt)), r + 4)
-            out.append(_text((spot[0], spot[1] + 4), q("beta"), "start" if up else "end"))
+        geometry = [p for s in c.segments for p in s]
+        right = max(p[0] for p in geometry) + 14
+        top = min(p[1] for p in geometry if p[0] > B[0] - 2) - 26
+        top = max(top, 30.0)
+        _dimension(c, "h", q("h"), B, C, (right, B[1]), (right, C[1]), (1, 0))
+        _dimension(c, "d", q("d"), B, C, (B[0], top), (C[0], top), (0, -1))
         if sc.target == "ledge":
             D, E = pts["D"], pts["E"]
-            out += [_line(B, E, 0.6, "3 3"), _line(E, D, 0.6, "3 3")]
-            out.append(_dimension(D, C, (D[0], D[1] + 20), (C[0], C[1] + 20), q("b"), True))
-            out += [_label((D[0] + 8, D[1] - 5), "D"), _label((E[0] - 10, E[1] + 4), "E")]
-        if "v_C" in v and ("v_C" in scene.variant.given or "v_C" in asked):
-            k = lay.c1 + 2 * lay.c2 * v["d"]
-            tip = _along(C, (1 / math.hypot(1, k), k / math.hypot(1, k)), 28)
-            out += [_arrow(C, tip), _text((tip[0] + 5, tip[1] + 6), q("v_C"))]
-        off = {"wall": (-10, 16), "slope": (8, -5)}.get(sc.target, (8, -7))
-        out.append(_label((C[0] + off[0], C[1] + off[1]), "C"))
-    out.append(_label((A[0] - 10, A[1] + 4), "A"))
-    bl = {"down": (10, -7), "up": (-8, -9), "level": (-8, -7)}[sc.ramp]
-    out.append(_label((B[0] + bl[0], B[1] + bl[1]), "B"))
-    header = "AB: " + ", ".join(i for i in info if not i.startswith("BC"))
-    out.append(
-        _text((8, 16), "; ".join([header, *(i for i in info if i.startswith("BC"))]), size=11)
-    )
-    for k, note in enumerate(lay.notes):
-        out.append(_text((8, H - 24 - 13 * (len(lay.notes) - 1 - k)), note, size=10))
-    bar = 10 ** math.floor(math.log10(60 / lay.scale))
-    bar *= next(m for m in (5, 2, 1) if m * bar * lay.scale <= 90)
-    out.append(f'<path d="M 8,{H - 12} v 4 h {_n(bar * lay.scale)} v -4" stroke-width="1"/>')
-    out.append(_text((12 + bar * lay.scale, H - 8), f"{bar:g} m (to scale)", "start", 10))
-    for point in ("A", "B", "C"):
-        if point in pts:
-            cx, cy = (_n(c) for c in pts[point])
-            out.append(f'<circle class="pt-{point}" cx="{cx}" cy="{cy}" r="2.2" fill="black"/>')
+            c.group(
+                "dimension", "ED", _line(B, E, 0.6, "3 3") + _line(E, D, 0.6, "3 3"), (B, E), (E, D)
+            )
+            low = max(p[1] for _, poly in lay.surfaces for p in poly if p[0] <= C[0] + 1) + 16
+            _dimension(c, "b", q("b"), D, C, (D[0], low), (C[0], low), (0, 1))
+
+    # points: a dot each, then every label at its first free spot
+    named = ["A", "B", *(p for p in ("C", "D", "E") if p in pts)]
+    for p in named:
+        x, y = pts[p]
+        c.group("label", p, f'<circle cx="{_n(x)}" cy="{_n(y)}" r="2.2" fill="black" stroke="none"/>',
+                ((x - 2.2, y - 2.2), (x + 2.2, y - 2.2), (x + 2.2, y + 2.2), (x - 2.2, y + 2.2), (x - 2.2, y - 2.2)))  # fmt: skip
+    info = [q(k) for k in ("tau", "f", "M") if q(k) != QUANTITIES[k].label]
+    info += [_relation_text(r) for r in scene.variant.relations]
+    if info:
+        c.place("AB data", "AB: " + ", ".join(info), (8, 18), SMALL)
+    foot = H - 10
+    if lay.schematic:
+        c.place("scale", "schematic: not to scale", (8, foot), SMALL)
+    else:
+        bar = 10 ** math.floor(math.log10(60 / lay.scale))
+        bar *= next(m for m in (5, 2, 1) if m * bar * lay.scale <= 90)
+        c.group(
+            "dimension",
+            "scale",
+            f'<path d="M 8,{foot - 8} v 4 h {_n(bar * lay.scale)} v -4" stroke-width="1"/>',
+        )
+        c.place("scale", f"{bar:g} m (to scale)", (14 + bar * lay.scale, foot), SMALL)
+    for row, note in enumerate(lay.notes):
+        c.place("note", note, (8, foot - 18 * (len(lay.notes) - row)), SMALL)
+
+    toward = {"down": (-1, -1), "up": (-1, 1), "level": (-1, -1)}[sc.ramp]
+    c.label("A", "A", A, [toward, (-1, 0)])
+    c.label("B", "B", B, [(-1, -1), (0, -1), (1, -1)] if sc.ramp != "up" else [(0, -1), (-1, -1)])
+    for p in ("C", "D", "E"):
+        if p in pts:
+            c.label(p, p, pts[p], [(1, -1), (-1, -1), (1, 1)])
+    if sc.ramp != "level":
+        mid = math.atan2(u[1], u[0]) / 2
+        r = min(30.0, 0.3 * ab)
+        spots = [_along(A, (math.cos(mid), math.sin(mid)), r + k) for k in (2, 14, 28)]
+        c.label("alpha", q("alpha"), spots, [(1, 0), (1, int(math.copysign(1, mid))), (0, 0)])
+    if sc.target in ("slope", "ledge") and "C" in pts:
+        mid = v["beta"] / 2
+        spots = [_along(B, (math.cos(mid), math.sin(mid)), r) for r in (42, 56, 72, 92, 115, 140)]
+        c.label("beta", q("beta"), spots, [(1, 1), (1, 0), (0, 0)])
+    if va > 0 or "v_A" in asked:
+        c.label("v_A", q("v_A"), tip_a, [(0, -1), (-1, -1), (1, -1)])
+    else:
+        c.label("v_A", q("v_A"), A, [(-1, 1), (0, 1), (0, -1)])
+    if lay.path:
+        c.label("v_B", q("v_B"), tip_b, [(1, -1), (0, -1), (1, 1)])
+        tags = [("T", q("T"))] if "T" in asked or "T" in scene.variant.given else []
+        tags += [(PATH, "y(x) = ?")] if PATH in asked else []
+        for name, text in tags:  # beside the path, near its middle
+            spots = [curve[k] for k in (12, 14, 10, 16, 8, 18, 6, 20)]
+            c.label(name, text, spots, [(1, -1), (-1, 1), (1, 1), (-1, -1)])
+    if "C" in pts and lay.path:
+        c.label("v_C", q("v_C"), tip_c, [(1, 1), (1, 0), (-1, 1)])
+    c.label("x", "x", (B[0] + 58, B[1]), [(1, -1), (1, 1), (0, -1)])
+    c.label("y", "y", (B[0], B[1] + 58), [(-1, 1), (1, 1), (-1, 0), (1, 0)])
+
+    scale = "schematic" if lay.schematic else "true"
     head = (
         f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {W} {H}" width="{W}" height="{H}" '
-        'font-family="DejaVu Sans, Arial, Helvetica, sans-serif" stroke="black" fill="none">\n'
+        f'data-scale="{scale}" font-family="DejaVu Sans, Arial, Helvetica, sans-serif" '
+        'stroke="black" fill="none">\n'
+        f"<title>{escape(title)}</title>\n"
         f'<rect x="0" y="0" width="{W}" height="{H}" fill="white" stroke="none"/>'
     )
-    body = "\n".join(out).replace("<text ", '<text fill="black" stroke="none" ')
-    return f"{head}\n{body}\n</svg>\n"
+    return "\n".join([head, *c.parts, *c.labels, "</svg>\n"])
