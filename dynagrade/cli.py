@@ -235,6 +235,34 @@ def demo(
     typer.echo(report)
 
 
+@app.command()
+def gallery(
+    out: Annotated[Path, typer.Option("--out", help="directory for gallery.html")] = Path(
+        "gallery"
+    ),
+    task: Annotated[list[str] | None, typer.Option("--task", help="only this task (repeat)")] = None,
+    variant: Annotated[
+        list[str] | None, typer.Option("--variant", help="only this variant of each task (repeat)")
+    ] = None,
+) -> None:
+    """Write one HTML page with the figure of every bundled variant, for review by eye."""
+    from dynagrade.gallery import write_gallery
+    from dynagrade.tasks.registry import tasks as registered
+
+    selection = dict.fromkeys(task or registered(), variant or None)
+    try:
+        path, sections = write_gallery(out, selection, progress=lambda s: typer.echo(s, err=True))
+    except ValueError as exc:
+        raise _fail(str(exc)) from exc
+    failed = [e for s in sections for e in s.entries if e.error]
+    for e in failed:
+        typer.echo(f"error: task {e.task} variant {e.variant}: {e.error}", err=True)
+    shown = sum(len(s.entries) for s in sections) - len(failed)
+    typer.echo(f"wrote {path} ({shown} figures, {len(failed)} failed)")
+    if failed:
+        raise typer.Exit(1)
+
+
 def main() -> None:
     """Entry point of the console script."""
     app()
