@@ -31,11 +31,12 @@ from markupsafe import escape as html_escape
 
 from dynagrade.grading.compare import SYMBOLIC_BASES, format_sig
 from dynagrade.models import AnswerKey, EquationsAnswer, ExpressionAnswer, SheetData
+from dynagrade.resources import templates_dir
 from dynagrade.units import ureg
 
 Format = Literal["html", "md"]
 FORMATS: tuple[Format, ...] = ("html", "md")
-TEMPLATES = Path(__file__).resolve().parents[1] / "templates"
+TEMPLATES = templates_dir()
 COURSE = "Theoretical Mechanics (after Dolgov), Dynamics"
 SIGFIGS = 4
 

@@ -6,8 +6,9 @@ from pathlib import Path
 from typing import Protocol
 
 from dynagrade.models import AnswerKey, SheetData
+from dynagrade.resources import variants_dir
 
-VARIANTS_ROOT = Path(__file__).resolve().parents[2] / "variants"
+VARIANTS_ROOT = variants_dir()
 
 
 class CheckResult(Protocol):

@@ -26,11 +26,12 @@ from scipy.integrate import solve_ivp
 from dynagrade import algebra
 from dynagrade.algebra import Domain, Equation, Plan, Residual, SolveError
 from dynagrade.models import describe_validation
+from dynagrade.resources import variants_dir
 from dynagrade.tasks.t81.equations import MOTION, SYMBOLS, TRUE_PHYSICS, Physics, equations, sigma
 from dynagrade.tasks.t81.scene import PATH, QUANTITIES, Scene, Scheme, Variant
 
 Method = Literal["exact", "closed", "numeric", "ode"]
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.1"
+VARIANTS_DIR = variants_dir("8.1")
 
 
 @dataclass(frozen=True)

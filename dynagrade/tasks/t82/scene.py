@@ -20,9 +20,10 @@ from pydantic import Field
 
 from dynagrade.constants import MASS_UNIT_KG
 from dynagrade.models import Record, Tolerance, describe_validation
+from dynagrade.resources import variants_dir
 from dynagrade.scene.model import Scene as EngineScene
 
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.2"
+VARIANTS_DIR = variants_dir("8.2")
 COLUMNS = ("m1", "m2", "m3", "m4", "R2", "R3", "i2", "i3", "alpha", "beta", "f", "delta", "s")
 EXAMPLE_COLUMNS = ("m5", "r2", "r3", "R5", "l")
 """Columns only the worked example has (its roller 5, step radii and connecting rod)."""

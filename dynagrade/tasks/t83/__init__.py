@@ -34,6 +34,7 @@ from dynagrade.models import (
     SheetData,
     Tolerance,
 )
+from dynagrade.resources import variants_dir
 from dynagrade.scene.connections import CrankSlider
 from dynagrade.scene.expressions import value
 from dynagrade.scene.forces import Spring
@@ -58,7 +59,7 @@ from dynagrade.tasks.common import (
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Assumed
 
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.3"
+VARIANTS_DIR = variants_dir("8.3")
 STEP = 1e-4
 """Relative perturbation of a given in the "every given matters" check."""
 CENTRAL_TOL = 1e-7

@@ -18,10 +18,11 @@ from dynagrade.constants import MASS_UNIT_KG
 from dynagrade.constants import g as G_SI
 from dynagrade.expr import parse
 from dynagrade.models import Record
+from dynagrade.resources import variants_dir
 from dynagrade.tasks.common import resolve
 from dynagrade.tasks.t82.scene import Variant
 
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.4"
+VARIANTS_DIR = variants_dir("8.4")
 
 
 class Row(Record):

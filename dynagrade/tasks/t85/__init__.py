@@ -26,6 +26,7 @@ from dynagrade.models import (
     SheetData,
     Tolerance,
 )
+from dynagrade.resources import variants_dir
 from dynagrade.scene.model import Model, NotEquilibriumError, thread_misalignments
 from dynagrade.scene.vibration import (
     UnstableError,
@@ -38,7 +39,7 @@ from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
 
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.5"
+VARIANTS_DIR = variants_dir("8.5")
 STEP = 1e-4
 PERIODS_SAMPLED = 3
 

@@ -19,12 +19,13 @@ import yaml
 from pydantic import Field
 
 from dynagrade.models import Record, Tolerance
+from dynagrade.resources import variants_dir
 from dynagrade.scene.expressions import value
 from dynagrade.scene.model import Model
 from dynagrade.scene.model import Scene as EngineScene
 from dynagrade.tasks.common import load_record
 
-VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.6"
+VARIANTS_DIR = variants_dir("8.6")
 MASSES = ("m1", "m2", "m3", "m4", "m5", "m6", "m7")
 GYRATIONS = ("i2y", "i3y")
 COORDINATE_NAMES = {"x": "x", "ξ": "xi", "φ": "phi", "φ1": "phi1", "φ2": "phi2",

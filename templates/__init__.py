@@ -1,0 +1,1 @@
+"""Data package: the sheet and key templates (shipped as ``dynagrade.templates``)."""

@@ -1,0 +1,1 @@
+"""Data package: the variant files of every task (shipped as ``dynagrade.variants``)."""
