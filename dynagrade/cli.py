@@ -2,25 +2,82 @@
 
 Exit codes: 0 success; 1 a check or a grade found problems the user must look at; 2 bad input
 (a clear message names the file and the field).
+
+Conventions: ``-h``/``--help`` and ``--version`` everywhere; flags take no value; a value option
+shows what it takes (``--out DIR``); a usage line writes required arguments bare and optional
+ones in brackets (``PATH``, ``[TASK]``); every help page ends with examples; an option that does
+not apply to what was asked is an error, never silently ignored.  Answers come through the
+on-disk cache (:mod:`dynagrade.cache`; ``dynagrade --no-cache ...`` bypasses it), and the
+import stays light (sympy, scipy, pint only when something must be computed).
 """
 
 from __future__ import annotations
 
-import json
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
+from typer.core import TyperArgument, TyperCommand, TyperGroup
 
 if TYPE_CHECKING:
-    from dynagrade.tasks.registry import TaskType
+    from collections.abc import Callable
 
-app = typer.Typer(
+    from dynagrade.models import AnswerKey
+    from dynagrade.tasks.registry import CachedTask
+
+
+class _FlagHelp:
+    """``-h/--help`` is a flag: its help line shows no value placeholder."""
+
+    def get_help_option(self, ctx: Any) -> Any:
+        option = super().get_help_option(ctx)  # type: ignore[misc]
+        if option is not None:
+            option.metavar = ""
+        return option
+
+
+class Group(_FlagHelp, TyperGroup):
+    """The ``dynagrade`` group."""
+
+
+class Command(_FlagHelp, TyperCommand):
+    """A command whose usage line reads ``dynagrade grade [OPTIONS] PATH`` (required bare)."""
+
+    def collect_usage_pieces(self, ctx: Any) -> list[str]:
+        pieces = [self.options_metavar] if self.options_metavar else []
+        for param in self.get_params(ctx):
+            if isinstance(param, TyperArgument):
+                name = param.metavar or (param.name or "").upper()
+                pieces.append(name if param.required else f"[{name}]")
+        return pieces
+
+
+class App(typer.Typer):
+    """A typer app whose every command is a :class:`Command`."""
+
+    def command(self, *args: Any, cls: Any = None, **kwargs: Any) -> Any:  # type: ignore[override]
+        return super().command(*args, cls=cls or Command, **kwargs)
+
+
+app = App(
+    cls=Group,
     add_completion=False,
     no_args_is_help=True,
+    context_settings={"help_option_names": ["-h", "--help"]},
     help="Auto-grading homework engine for Dolgov's Theoretical Mechanics, section 8.",
+    epilog="Examples:  dynagrade tasks  ·  dynagrade solve 8.1 4  ·  dynagrade demo --out demo-out",
 )
+
+FLAG = {"metavar": ""}
+"""Option settings of a flag: it takes no value, so its help shows none."""
+
+
+def _examples(*lines: str) -> str:
+    """Return a help epilog listing example command lines, one per line."""
+    return "Examples:\n" + "\n".join(f"  {line}" for line in lines)
 
 
 def _fail(message: str, code: int = 2) -> typer.Exit:
@@ -28,30 +85,119 @@ def _fail(message: str, code: int = 2) -> typer.Exit:
     return typer.Exit(code)
 
 
-def _scene(task: str | None, variant: str | None, file: Path | None):  # type: ignore[no-untyped-def]
+def _version(value: bool) -> None:
+    if value:
+        from dynagrade import __version__
+
+        typer.echo(f"dynagrade {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def options(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="print the version and exit", **FLAG
+        ),
+    ] = False,
+    no_cache: Annotated[
+        bool,
+        typer.Option(
+            "--no-cache",
+            help="compute everything afresh: neither read nor write the key cache",
+            **FLAG,
+        ),
+    ] = False,
+) -> None:
+    """Auto-grading homework engine for Dolgov's Theoretical Mechanics, section 8.
+
+    Answer keys, figures and check results are cached in the user's cache folder
+    (DYNAGRADE_CACHE=DIR overrides it, DYNAGRADE_CACHE=off or --no-cache bypasses it).
+    """
+    if no_cache:
+        from dynagrade import cache
+
+        cache.configure(enabled=False)
+
+
+def _variant_file(
+    task: str | None, variant: str | None, file: Path | None
+) -> tuple[CachedTask, Path]:
+    """Return the task and the variant file that TASK VARIANT or --file name."""
     from dynagrade.tasks.registry import get_task, task_of_file
 
     if file is not None:
-        t = task_of_file(file)
-        return t, t.load_file(file)
+        if task is not None or variant is not None:
+            raise ValueError("give either TASK VARIANT or --file FILE, not both")
+        if not file.is_file():
+            raise ValueError(f"{file}: no such variant file")
+        return task_of_file(file), file
     if task is None or variant is None:
         raise ValueError("give TASK and VARIANT (e.g. 8.1 4) or --file my_variant.yaml")
     t = get_task(task)
-    return t, t.load(variant)
+    return t, t.path(variant)
 
 
-def key_json(key) -> dict:  # type: ignore[no-untyped-def]
-    """Return the public JSON shape of an answer key (values at full precision)."""
-    answers = {}
-    for name, a in key.answers.items():
+def key_text(key: AnswerKey) -> str:
+    """Return the answer key as ``solve`` prints it (6 significant figures, then the steps)."""
+    lines = [f"task {key.task}, variant {key.variant}  (method: {key.method})"]
+    for a in key.answers.values():
         if a.kind == "quantity":
-            answers[name] = {"value": a.value, "unit": a.unit}
+            lines.append(f"  {a.label} = {a.value:.6g} {a.unit}".rstrip())
+        elif a.kind == "equations":
+            lines.append(f"  {a.label}:")
+            lines.extend(f"    {equation}" for equation in a.equations)
         else:
-            answers[name] = {"expr": a.expr, "variable": a.variable, "unit": a.unit}
-    return {"task": key.task, "variant": key.variant, "answers": answers}
+            units = (f"t in s, result in {a.unit}" if a.variable == "t"
+                     else f"{a.variable} and the result in {a.unit}")  # fmt: skip
+            lines.append(f"  {a.label} = {a.expr}   ({units})")
+    lines.extend(f"    {step.text}" for step in key.steps)
+    return "\n".join(lines)
 
 
-@app.command()
+def key_json_text(key: AnswerKey) -> str:
+    """Return the answer key as ``solve --json`` prints it (schema: :mod:`dynagrade.keyjson`)."""
+    import json
+
+    from dynagrade.keyjson import key_json
+
+    return json.dumps(key_json(key), indent=2, ensure_ascii=False, allow_nan=False)
+
+
+def id_ranges(ids: list[str]) -> str:
+    """Return variant ids as ``1-30, example``: runs of consecutive numbers joined by a dash."""
+    numbers = sorted(int(i) for i in ids if i.isdigit())
+    runs: list[str] = []
+    start = prev = None
+    for n in [*numbers, None]:
+        if n is not None and prev is not None and n == prev + 1:
+            prev = n
+            continue
+        if start is not None:
+            runs.append(str(start) if start == prev else f"{start}-{prev}")
+        start = prev = n
+    return ", ".join(runs + [i for i in ids if not i.isdigit()])
+
+
+@contextmanager
+def _progress(total: int, what: str) -> Iterator[Callable[[], None]]:
+    """Show a progress bar on stderr (a terminal only); yield the function that advances it."""
+    if not sys.stderr.isatty() or total <= 1:
+        yield lambda: None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    with Progress(
+        "[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(),
+        TimeElapsedColumn(), console=Console(stderr=True), transient=True,
+    ) as bar:  # fmt: skip
+        task_id = bar.add_task(what, total=total)
+        yield lambda: bar.advance(task_id)
+
+
+@app.command(epilog=_examples("dynagrade tasks"))
 def tasks() -> None:
     """List the tasks and their variants."""
     from dynagrade.tasks.registry import tasks as registered
@@ -59,101 +205,167 @@ def tasks() -> None:
     for task in registered().values():
         ids = task.variant_ids()
         typer.echo(f"{task.id}  {task.title}")
-        typer.echo(f"     variants: {', '.join(ids)} ({len(ids)})")
+        typer.echo(f"     variants: {id_ranges(ids)}")
 
 
-@app.command()
+@app.command(epilog=_examples(
+    "dynagrade solve 8.1 4", "dynagrade solve 8.6 example --json",
+    "dynagrade solve --file my_variant.yaml"))  # fmt: skip
 def solve(
-    task: Annotated[str | None, typer.Argument(help="task, e.g. 8.1")] = None,
-    variant: Annotated[str | None, typer.Argument(help="variant, e.g. 4 or example")] = None,
-    file: Annotated[Path | None, typer.Option("--file", help="a variant file of your own")] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+    task: Annotated[
+        str | None, typer.Argument(metavar="TASK", help="task, e.g. 8.1", show_default=False)
+    ] = None,
+    variant: Annotated[
+        str | None,
+        typer.Argument(metavar="VARIANT", help="variant, e.g. 4 or example", show_default=False),
+    ] = None,
+    file: Annotated[
+        Path | None,
+        typer.Option(
+            "--file", metavar="FILE", help="a variant file of your own (instead of TASK VARIANT)"
+        ),
+    ] = None,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="print JSON (the schema is in the README)", **FLAG)
+    ] = False,
 ) -> None:
-    """Print the answer key of one variant."""
-    from dynagrade.algebra import SolveError
-
+    """Print the answer key of one variant (from the cache when it holds it)."""
     try:
-        t, scene = _scene(task, variant, file)
-        key = t.answer_key(scene)
-    except (ValueError, SolveError) as exc:
-        raise _fail(str(exc)) from exc
-    if as_json:
-        typer.echo(json.dumps(key_json(key), indent=2, ensure_ascii=False))
-        return
-    typer.echo(f"task {key.task}, variant {key.variant}  (method: {key.method})")
-    for a in key.answers.values():
-        if a.kind == "quantity":
-            typer.echo(f"  {a.label} = {a.value:.6g} {a.unit}".rstrip())
-        elif a.kind == "equations":
-            typer.echo(f"  {a.label}:")
-            for equation in a.equations:
-                typer.echo(f"    {equation}")
+        t, path = _variant_file(task, variant, file)
+        if as_json:
+            text = t.text("solve-json", path, lambda: key_json_text(t.key_file(path)))
         else:
-            units = (f"t in s, result in {a.unit}" if a.variable == "t"
-                     else f"{a.variable} and the result in {a.unit}")  # fmt: skip
-            typer.echo(f"  {a.label} = {a.expr}   ({units})")
-    for step in key.steps:
-        typer.echo(f"    {step.text}")
+            text = t.text("solve-text", path, lambda: key_text(t.key_file(path)))
+    except ValueError as exc:
+        raise _fail(str(exc)) from exc
+    typer.echo(text)
 
 
-@app.command()
+@app.command(epilog=_examples(
+    "dynagrade figure 8.1 4", "dynagrade figure 8.6 example -o fig.svg",
+    "dynagrade figure --file my_variant.yaml -o mine.svg"))  # fmt: skip
 def figure(
-    task: Annotated[str | None, typer.Argument()] = None,
-    variant: Annotated[str | None, typer.Argument()] = None,
-    file: Annotated[Path | None, typer.Option("--file")] = None,
-    output: Annotated[Path, typer.Option("-o", "--output", help="SVG file to write")] = Path(
-        "figure.svg"
-    ),
+    task: Annotated[
+        str | None, typer.Argument(metavar="TASK", help="task, e.g. 8.1", show_default=False)
+    ] = None,
+    variant: Annotated[
+        str | None,
+        typer.Argument(metavar="VARIANT", help="variant, e.g. 4 or example", show_default=False),
+    ] = None,
+    file: Annotated[
+        Path | None,
+        typer.Option(
+            "--file", metavar="FILE", help="a variant file of your own (instead of TASK VARIANT)"
+        ),
+    ] = None,
+    output: Annotated[
+        Path, typer.Option("-o", "--output", metavar="SVG", help="SVG file to write")
+    ] = Path("figure.svg"),
 ) -> None:
     """Draw the scene of one variant as SVG."""
-    from dynagrade.algebra import SolveError
     from dynagrade.manifest import write_atomic
 
     try:
-        t, scene = _scene(task, variant, file)
-        write_atomic(output, t.figure(scene))
-    except (ValueError, SolveError) as exc:
+        t, path = _variant_file(task, variant, file)
+        write_atomic(output, t.figure_file(path))
+    except ValueError as exc:
         raise _fail(str(exc)) from exc
     typer.echo(f"wrote {output}")
 
 
-@app.command()
+@app.command(epilog=_examples(
+    "dynagrade generate --task 8.1 --roster roster.csv --out class/",
+    "dynagrade generate --task 8.1 --task 8.4 --roster roster.csv --out class/ --seed 7"))  # fmt: skip
 def generate(
-    task: Annotated[list[str], typer.Option("--task", help="task id; repeat for several")],
-    roster: Annotated[Path, typer.Option("--roster", help="CSV with id,name[,variant]")],
-    out: Annotated[Path, typer.Option("--out", help="folder to write into")],
-    seed: Annotated[int, typer.Option("--seed", help="seed of the variant assignment")] = 0,
+    task: Annotated[
+        list[str], typer.Option("--task", metavar="TASK", help="task id; repeat for several")
+    ],
+    roster: Annotated[
+        Path, typer.Option("--roster", metavar="CSV", help="CSV with id,name[,variant]")
+    ],
+    out: Annotated[Path, typer.Option("--out", metavar="DIR", help="folder to write into")],
+    seed: Annotated[
+        int, typer.Option("--seed", metavar="N", help="seed of the variant assignment")
+    ] = 0,
 ) -> None:
-    """Write sheets, answer templates, the answer key and manifest.json for a roster."""
-    from dynagrade.algebra import SolveError
+    """Write sheets, answer templates, the answer key and manifest.json for a roster.
+
+    Keys not in the cache yet are built first, on every core.
+    """
     from dynagrade.generate import generate as run
 
     try:
+        _prebuild(task, roster, seed)
         manifest = run(task, roster, out, seed=seed)
-    except (ValueError, SolveError) as exc:
+    except ValueError as exc:
         raise _fail(str(exc)) from exc
     typer.echo(f"{len(manifest.students)} sheets, {len(manifest.keys)} distinct variants -> {out}")
     typer.echo(f"manifest: {out / 'manifest.json'}; answer key: {out / 'key.html'}")
 
 
-@app.command()
+def _prebuild(task_ids: list[str], roster: Path, seed: int) -> None:
+    """Build the keys and sheet data the roster's variants need, in parallel, before generating."""
+    from dynagrade import cache
+    from dynagrade.generate import assign, read_roster
+    from dynagrade.tasks.registry import Job, get_task, prebuild, workers
+
+    if not cache.enabled():
+        return
+    students = read_roster(roster)
+    jobs: dict[Path, Job] = {}
+    for task_id in task_ids:
+        t = get_task(task_id)
+        every = t.variant_ids()
+        chosen = assign(students, [v for v in every if v != "example"], seed, allowed=every)
+        jobs |= {t.path(v): Job(t.id, v, t.path(v)) for v in chosen}
+    with _progress(len(jobs), "building keys") as advance:
+        prebuild(list(jobs.values()), processes=workers(), advance=advance)
+
+
+@app.command(epilog=_examples(
+    "dynagrade grade answers/s01.yaml --manifest class/manifest.json",
+    "dynagrade grade answers/s01.yaml --manifest class/manifest.json --json",
+    "dynagrade grade answers/ --manifest class/manifest.json --out results/"))  # fmt: skip
 def grade(
-    path: Annotated[Path, typer.Argument(help="an answer file, or a folder of them")],
-    manifest: Annotated[Path, typer.Option("--manifest", help="manifest.json from generate")],
-    out: Annotated[Path | None, typer.Option("--out", help="results folder (for a folder)")] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="print the grade as JSON")] = False,
+    path: Annotated[
+        Path, typer.Argument(metavar="PATH", help="an answer file, or a folder of them")
+    ],
+    manifest: Annotated[
+        Path, typer.Option("--manifest", metavar="JSON", help="manifest.json from generate")
+    ],
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            "--out", metavar="DIR", help="results folder: needed for a folder, refused for a file"
+        ),
+    ] = None,
+    as_json: Annotated[
+        bool,
+        typer.Option("--json", help="print the grade of a file as JSON (not for a folder)", **FLAG),
+    ] = False,
 ) -> None:
     """Grade one answer file, or a folder of them into a gradebook."""
+    import json
+
     from dynagrade.batch import grade_file, grade_folder
     from dynagrade.manifest import load_manifest
 
+    if not path.exists():
+        raise _fail(f"{path}: no such file or folder")
+    if path.is_dir() and out is None:
+        raise _fail(f"{path} is a folder: grading a folder needs --out RESULTS")
+    if path.is_dir() and as_json:
+        raise _fail(f"{path} is a folder: --json prints one file's grade; "
+                    "a folder's grades are written to --out as grades.json")  # fmt: skip
+    if not path.is_dir() and out is not None:
+        raise _fail(f"{path} is a file: --out is for a folder; a file's grade is printed "
+                    "(add --json for JSON)")  # fmt: skip
     try:
         m = load_manifest(manifest)
     except ValueError as exc:
         raise _fail(str(exc)) from exc
     if path.is_dir():
-        if out is None:
-            raise _fail("grading a folder needs --out RESULTS")
+        assert out is not None
         try:
             result = grade_folder(path, m, out, progress=sys.stderr.isatty())
         except ValueError as exc:
@@ -163,8 +375,6 @@ def grade(
         typer.echo(f"gradebook: {out / 'gradebook.csv'}; feedback: {out / 'feedback'}; "
                    f"summary: {out / 'summary.md'}")  # fmt: skip
         return
-    if not path.exists():
-        raise _fail(f"{path}: no such file or folder")
     g = grade_file(path, m)
     if as_json:
         typer.echo(json.dumps(g.model_dump(mode="json"), indent=2, ensure_ascii=False))
@@ -177,53 +387,72 @@ def grade(
         raise typer.Exit(1)
 
 
-@app.command()
+@app.command(epilog=_examples(
+    "dynagrade check", "dynagrade check 8.3 -j 1", "dynagrade check --file my_variant.yaml -v",
+    "dynagrade --no-cache check 8.1"))  # fmt: skip
 def check(
-    task: Annotated[str | None, typer.Argument(help="only this task")] = None,
-    file: Annotated[Path | None, typer.Option("--file", help="check one variant file")] = None,
+    task: Annotated[
+        str | None, typer.Argument(metavar="TASK", help="only this task", show_default=False)
+    ] = None,
+    file: Annotated[
+        Path | None, typer.Option("--file", metavar="FILE", help="check one variant file")
+    ] = None,
     verbose: Annotated[
-        bool, typer.Option("-v", "--verbose", help="show passed checks too")
+        bool, typer.Option("-v", "--verbose", help="show passed checks too", **FLAG)
     ] = False,
+    jobs: Annotated[
+        int | None,
+        typer.Option(
+            "-j",
+            "--jobs",
+            metavar="N",
+            help="processes to use (default: every core)",
+            show_default=False,
+        ),
+    ] = None,
 ) -> None:
-    """Validate every variant: schema, well-posedness, agreement of methods, every given matters."""
-    from dynagrade.algebra import SolveError
-    from dynagrade.tasks.registry import get_task, task_of_file
-    from dynagrade.tasks.registry import tasks as registered
+    """Validate every variant: schema, well-posedness, agreement of methods, every given matters.
 
-    jobs: list[tuple[TaskType, str, Path | None]] = []
+    Variants are checked in parallel (a progress bar shows on a terminal); results of unchanged
+    variants come from the cache.
+    """
+    from dynagrade.tasks.registry import Job, jobs_of, run_checks, task_of_file, workers
+
     try:
         if file is not None:
-            jobs.append((task_of_file(file), file.name, file))
+            if task is not None:
+                raise ValueError("give either TASK or --file FILE, not both")
+            if not file.is_file():
+                raise ValueError(f"{file}: no such variant file")
+            todo = [Job(task_of_file(file).id, file.name, file)]
         else:
-            for t in [get_task(task)] if task else registered().values():
-                jobs.extend((t, v, None) for v in t.variant_ids())
+            todo = jobs_of(task)
+        processes = workers(jobs)
     except ValueError as exc:
         raise _fail(str(exc)) from exc
     failed = 0
-    for t, label, path in jobs:
-        try:
-            results = t.check(t.load_file(path) if path else t.load(label))
-        except (ValueError, SolveError) as exc:
-            failed += 1
-            typer.echo(f"FAIL {t.id} {label}: {exc}")
-            continue
-        bad = [r for r in results if not r.ok]
-        failed += bool(bad)
-        typer.echo(
-            f"{'FAIL' if bad else 'ok  '} {t.id} {label}: {len(results) - len(bad)}/{len(results)} checks"
-        )
-        for r in results if verbose else bad:
-            typer.echo(f"       {'ok  ' if r.ok else 'FAIL'} {r.name}: {r.message}")
-    typer.echo(f"{len(jobs) - failed}/{len(jobs)} variants pass")
+    with _progress(len(todo), "checking") as advance:
+        for job, results in run_checks(todo, processes, advance):
+            if isinstance(results, str):
+                failed += 1
+                typer.echo(f"FAIL {job.task} {job.label}: {results}")
+                continue
+            bad = [r for r in results if not r.ok]
+            failed += bool(bad)
+            typer.echo(f"{'FAIL' if bad else 'ok  '} {job.task} {job.label}: "
+                       f"{len(results) - len(bad)}/{len(results)} checks")  # fmt: skip
+            for r in results if verbose else bad:
+                typer.echo(f"       {'ok  ' if r.ok else 'FAIL'} {r.name}: {r.message}")
+    typer.echo(f"{len(todo) - failed}/{len(todo)} variants pass")
     if failed:
         raise typer.Exit(1)
 
 
-@app.command()
+@app.command(epilog=_examples("dynagrade demo", "dynagrade demo --out /tmp/demo"))
 def demo(
-    out: Annotated[Path, typer.Option("--out", help="folder for the demo class")] = Path(
-        "demo-out"
-    ),
+    out: Annotated[
+        Path, typer.Option("--out", metavar="DIR", help="folder for the demo class")
+    ] = Path("demo-out"),
 ) -> None:
     """Run the main job on the bundled example class: generate, fake submissions, grade."""
     from dynagrade.demo import run_demo

@@ -1,18 +1,55 @@
-"""The tasks dynagrade knows, behind one small interface that the pipeline and the CLI use."""
+"""The tasks dynagrade knows, behind one small interface that the pipeline and the CLI use.
+
+:func:`get_task` returns a :class:`CachedTask`: the task type of ``dynagrade.tasks.t8x``, imported
+only when something has to be computed, with its answer keys, figures, sheet data and check
+results kept in the on-disk cache (:mod:`dynagrade.cache`).  A cached answer needs neither the
+task's module nor sympy, scipy or pint: that is what makes ``dynagrade solve`` answer at once.
+
+An entry depends on the variant file and the task's shared files (``task.yaml``, ``table.yaml``,
+``schemes.yaml``; the bundled ones and any beside an instructor's file), hashed whole: a table's
+top-level lists (which variants have friction, which mechanisms are horizontal) change what a row
+means, so a digest of the row alone could trust a stale key.
+
+:func:`run_checks` and :func:`prebuild` spread the work over a process pool.
+"""
 
 from __future__ import annotations
 
+import functools
+import importlib
+import os
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Protocol
+from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
-from dynagrade.models import AnswerKey, SheetData
+from dynagrade import cache
 from dynagrade.resources import variants_dir
 
+if TYPE_CHECKING:
+    from dynagrade.models import AnswerKey, SheetData
+
+V = TypeVar("V")
 VARIANTS_ROOT = variants_dir()
+MODULES = {f"8.{n}": f"dynagrade.tasks.t8{n}" for n in range(1, 7)}
+"""Task id -> the module whose ``TASK`` implements it."""
+SHARED = ("task.yaml", "table.yaml", "schemes.yaml")
+"""The files of a task's folder that every variant's answers may depend on."""
+KINDS = ("key", "figure", "sheet", "check")
 
 
 class CheckResult(Protocol):
     """One check of one variant (see ``dynagrade.tasks.t81.check.Check``)."""
+
+    variant: str
+    name: str
+    ok: bool
+    message: str
+
+
+@dataclass(frozen=True)
+class CheckRecord:
+    """A check result as the cache and the process pool carry it."""
 
     variant: str
     name: str
@@ -55,20 +92,169 @@ class TaskType(Protocol):
         ...
 
 
-def tasks() -> dict[str, TaskType]:
-    """Return the registered task types by id."""
-    from dynagrade.tasks.t81 import TASK as T81
-    from dynagrade.tasks.t82 import TASK as T82
-    from dynagrade.tasks.t83 import TASK as T83
-    from dynagrade.tasks.t84 import TASK as T84
-    from dynagrade.tasks.t85 import TASK as T85
-    from dynagrade.tasks.t86 import TASK as T86
+class CachedTask:
+    """A task type whose results go through the on-disk cache; the module is imported lazily.
 
-    registered: list[TaskType] = [T81, T82, T83, T84, T85, T86]  # type: ignore[list-item]  # own scenes
-    return {t.id: t for t in registered}
+    The file-based methods (:meth:`key_file`, :meth:`figure_file`, :meth:`sheet_file`,
+    :meth:`check_file`) look the cache up from the file's bytes alone and load the scene only to
+    build a missing entry.  The :class:`TaskType` methods take a scene from :meth:`load` or
+    :meth:`load_file` (which remember its file); any other attribute is the task module's own.
+    """
+
+    def __init__(self, task_id: str) -> None:
+        self.id = task_id
+        self.directory = variants_dir(task_id)
+        self._files: dict[int, tuple[object, Path]] = {}
+
+    @functools.cached_property
+    def inner(self) -> Any:
+        """The task module's own task type (imported on first use: it pulls in sympy, scipy)."""
+        return importlib.import_module(MODULES[self.id]).TASK
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self.inner, name)
+
+    @functools.cached_property
+    def title(self) -> str:
+        """The task's title from its ``task.yaml``."""
+        from dynagrade.tasks.common import TaskText
+
+        return TaskText.load(self.directory).title
+
+    def variant_ids(self) -> list[str]:
+        """Return the variants on disk (``vNN.yaml``) in table order, then ``example``."""
+        numbered = sorted(int(p.stem[1:]) for p in self.directory.glob("v[0-9][0-9].yaml"))
+        example = ["example"] if (self.directory / "example.yaml").is_file() else []
+        return [str(n) for n in numbered] + example
+
+    def path(self, variant: str) -> Path:
+        """Return the file of a bundled variant; the error lists the available ones."""
+        name = f"v{int(variant):02d}.yaml" if variant.isdigit() else f"{variant}.yaml"
+        path = self.directory / name
+        if "/" in variant or "\\" in variant or not path.is_file():
+            raise ValueError(f"task {self.id} has no variant {variant!r}; available: "
+                             f"{', '.join(self.variant_ids())}")  # fmt: skip
+        return path
+
+    # ------------------------------------------------------------------ the TaskType interface
+
+    def load(self, variant: str) -> object:
+        """Return the scene of a bundled variant (validated by the task)."""
+        return self._remember(self.inner.load(variant), self.path(variant))
+
+    def load_file(self, path: Path) -> object:
+        """Return the scene of a variant file (validated by the task)."""
+        return self._remember(self.inner.load_file(path), path)
+
+    def answer_key(self, scene: object) -> AnswerKey:
+        """Return the scene's answer key, from the cache when the scene came from a file."""
+        return self._through(scene, self.key_file, self.inner.answer_key)
+
+    def figure(self, scene: object) -> str:
+        """Return the scene's SVG drawing, cached likewise."""
+        return self._through(scene, self.figure_file, self.inner.figure)
+
+    def sheet_data(self, scene: object) -> SheetData:
+        """Return what a sheet shows for the scene, cached likewise."""
+        return self._through(scene, self.sheet_file, self.inner.sheet_data)
+
+    def check(self, scene: object) -> list[CheckResult]:
+        """Run (or recall) the mechanical checks of the scene."""
+        return self._through(scene, self.check_file, self.inner.check)
+
+    # ------------------------------------------------------------------ by file, through the cache
+
+    def digest(self, kind: str, path: Path) -> str:
+        """Return the cache address of one kind of result of a variant file."""
+        folders = dict.fromkeys([self.directory, path.parent])
+        return cache.entry_digest(kind, self.id, [path, *(d / n for d in folders for n in SHARED)])
+
+    def key_file(self, path: Path) -> AnswerKey:
+        """Return the answer key of a variant file."""
+        from dynagrade.models import AnswerKey
+
+        return self._fetch("key", path, lambda s: self.inner.answer_key(s),
+                           lambda k: k.model_dump_json().encode(),
+                           AnswerKey.model_validate_json)  # fmt: skip
+
+    def figure_file(self, path: Path) -> str:
+        """Return the SVG drawing of a variant file."""
+        return self._fetch("figure", path, lambda s: self.inner.figure(s),
+                           str.encode, bytes.decode)  # fmt: skip
+
+    def sheet_file(self, path: Path) -> SheetData:
+        """Return the sheet data of a variant file."""
+        from dynagrade.models import SheetData
+
+        return self._fetch("sheet", path, lambda s: self.inner.sheet_data(s),
+                           lambda d: d.model_dump_json().encode(),
+                           SheetData.model_validate_json)  # fmt: skip
+
+    def check_file(self, path: Path) -> list[CheckResult]:
+        """Return the check results of a variant file."""
+        import json
+
+        def build(scene: object) -> list[CheckResult]:
+            return [
+                CheckRecord(r.variant, r.name, r.ok, r.message) for r in self.inner.check(scene)
+            ]
+
+        def load(raw: bytes) -> list[CheckResult]:
+            return [CheckRecord(**item) for item in json.loads(raw)]
+
+        return self._fetch("check", path, build,
+                           lambda rs: json.dumps([asdict(r) for r in rs]).encode(), load)  # fmt: skip
+
+    def text(self, kind: str, path: Path, make: Callable[[], str]) -> str:
+        """Return a text derived from the file's results (``solve``'s output), cached likewise."""
+        return cache.fetch(kind, self.digest(kind, path), make, str.encode, bytes.decode)
+
+    def cached(self, kind: str, path: Path) -> bool:
+        """Return whether the cache holds a valid entry of this kind for the file."""
+        return cache.enabled() and cache.read(kind, self.digest(kind, path)) is not None
+
+    def _fetch(
+        self,
+        kind: str,
+        path: Path,
+        build: Callable[[object], V],
+        dump: Callable[[V], bytes],
+        load: Callable[[bytes], V],
+    ) -> V:
+        def make() -> V:
+            scene = self._scene_of(path)
+            return build(scene)
+
+        return cache.fetch(kind, self.digest(kind, path), make, dump, load)
+
+    def _remember(self, scene: object, path: Path) -> object:
+        self._files[id(scene)] = (scene, path)  # keeps the scene alive, so its id stays unique
+        return scene
+
+    def _scene_of(self, path: Path) -> object:
+        for scene, known in self._files.values():
+            if known == path:
+                return scene
+        return self.load_file(path)
+
+    def _through(self, scene: object, by_file: Callable[[Path], V], direct: Callable[..., V]) -> V:
+        if isinstance(scene, Path):
+            return by_file(scene)
+        remembered = self._files.get(id(scene))
+        if remembered is not None and remembered[0] is scene:
+            return by_file(remembered[1])
+        return direct(scene)  # a scene built elsewhere: no file to address it by
 
 
-def get_task(task_id: str) -> TaskType:
+@functools.cache
+def tasks() -> dict[str, CachedTask]:
+    """Return the registered task types by id (nothing heavy is imported yet)."""
+    return {task_id: CachedTask(task_id) for task_id in MODULES}
+
+
+def get_task(task_id: str) -> CachedTask:
     """Return a task type; the error lists the known ones."""
     known = tasks()
     if task_id not in known:
@@ -76,14 +262,124 @@ def get_task(task_id: str) -> TaskType:
     return known[task_id]
 
 
-def task_of_file(path: Path) -> TaskType:
+def task_of_file(path: Path) -> CachedTask:
     """Return the task type a variant file declares (its ``task`` field)."""
     import yaml
 
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise ValueError(f"{path}: cannot read the variant file: {exc}") from exc
     if not isinstance(data, dict) or "task" not in data:
         raise ValueError(f'{path}: field task: missing (expected e.g. task: "8.1")')
     return get_task(str(data["task"]))
+
+
+# --------------------------------------------------------------------------- in parallel
+
+
+@dataclass(frozen=True)
+class Job:
+    """One variant file of one task: what a worker process checks or builds."""
+
+    task: str
+    label: str
+    path: Path
+
+
+def jobs_of(task_id: str | None = None) -> list[Job]:
+    """Return every bundled variant (of one task, or of all) as a job, in table order."""
+    chosen = [get_task(task_id)] if task_id else list(tasks().values())
+    return [Job(t.id, v, t.path(v)) for t in chosen for v in t.variant_ids()]
+
+
+def workers(requested: int | None = None) -> int:
+    """Return how many processes to use: the request, else every core the process may use."""
+    if requested is not None:
+        if requested < 1:
+            raise ValueError(f"--jobs: expected a number of processes >= 1, got {requested}")
+        return requested
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+
+
+def run_checks(
+    jobs: Sequence[Job], processes: int = 1, advance: Callable[[], None] | None = None
+) -> Iterator[tuple[Job, list[CheckResult] | str]]:
+    """Check every job (cached results are recalled), yielding results in the jobs' order.
+
+    A variant that cannot be loaded or solved yields its error message instead of results.
+    ``advance`` is called as each job finishes (a progress bar), in whatever order they do.
+    """
+    yield from _in_pool(_check_job, jobs, processes, advance)
+
+
+def prebuild(
+    jobs: Sequence[Job],
+    kinds: Sequence[str] = ("key", "sheet"),
+    processes: int = 1,
+    advance: Callable[[], None] | None = None,
+) -> int:
+    """Build the missing cache entries of the jobs in parallel; return how many jobs needed it.
+
+    Errors are not raised here: the caller meets them, with their messages, when it computes.
+    """
+    if not cache.enabled():
+        return 0
+    missing = [j for j in jobs if not all(get_task(j.task).cached(k, j.path) for k in kinds)]
+    for _ in _in_pool(
+        functools.partial(_build_job, kinds=tuple(kinds)), missing, processes, advance
+    ):
+        pass
+    return len(missing)
+
+
+def _check_job(job: Job) -> list[CheckResult] | str:
+    try:
+        return get_task(job.task).check_file(job.path)
+    except ValueError as exc:  # a bad file, an unsolvable scene (SolveError is a ValueError)
+        return str(exc)
+
+
+def _build_job(job: Job, kinds: tuple[str, ...]) -> str | None:
+    task = get_task(job.task)
+    build = {"key": task.key_file, "figure": task.figure_file,
+             "sheet": task.sheet_file, "check": task.check_file}  # fmt: skip
+    try:
+        for kind in kinds:
+            build[kind](job.path)
+    except ValueError as exc:
+        return str(exc)
+    return None
+
+
+def _init_worker(cache_on: bool) -> None:
+    cache.configure(enabled=cache_on)
+
+
+def _in_pool(
+    work: Callable[[Job], V],
+    jobs: Sequence[Job],
+    processes: int,
+    advance: Callable[[], None] | None,
+) -> Iterator[tuple[Job, V]]:
+    """Run ``work`` on every job, in this process or a pool of fresh ("spawn") processes."""
+    if processes <= 1 or len(jobs) <= 1:
+        for job in jobs:
+            result = work(job)
+            if advance:
+                advance()
+            yield job, result
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    context = multiprocessing.get_context("spawn")  # no fork of a threaded parent (progress bar)
+    with ProcessPoolExecutor(
+        min(processes, len(jobs)), mp_context=context,
+        initializer=_init_worker, initargs=(cache.enabled(),),
+    ) as pool:  # fmt: skip
+        futures = [pool.submit(work, job) for job in jobs]
+        for future in futures:
+            future.add_done_callback(lambda _: advance() if advance else None)
+        for job, future in zip(jobs, futures, strict=True):
+            yield job, future.result()
