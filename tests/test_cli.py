@@ -1,4 +1,4 @@
-"""The dynagrade command: exit codes, output and the JSON shape other tools rely on."""
+"""The dynagrade command: exit codes, output, the JSON shape other tools rely on, conventions."""
 
 from __future__ import annotations
 
@@ -10,19 +10,130 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from dynagrade.cli import app
+from dynagrade import __version__
+from dynagrade.cli import app, id_ranges
 
 runner = CliRunner()
+COMMANDS = [c.name or (c.callback.__name__ if c.callback else "") for c in app.registered_commands]
 
 
 def run(*args: str):
     return runner.invoke(app, list(args), catch_exceptions=False)
 
 
-def test_tasks_lists_81_with_31_variants():
+def test_tasks_lists_the_variants_as_ranges():
     res = run("tasks")
     assert res.exit_code == 0
-    assert "8.1" in res.output and "(31)" in res.output
+    assert res.output.count("variants: 1-30, example\n") == 6
+    assert "(31)" not in res.output
+
+
+@pytest.mark.parametrize(
+    ("ids", "shown"),
+    [
+        (["1", "2", "3", "5", "example"], "1-3, 5, example"),
+        (["4"], "4"),
+        (["7", "8", "10", "11", "12"], "7-8, 10-12"),
+        (["example"], "example"),
+        ([], ""),
+    ],
+)
+def test_id_ranges(ids, shown):
+    assert id_ranges(ids) == shown
+
+
+def test_version():
+    res = run("--version")
+    assert res.exit_code == 0 and res.output == f"dynagrade {__version__}\n"
+
+
+def test_the_commands_are_the_documented_ones():
+    assert {"tasks", "solve", "figure", "generate", "grade", "check", "demo"} <= set(COMMANDS)
+
+
+@pytest.mark.parametrize("command", [None, *COMMANDS])
+def test_help_follows_conventions(command):
+    """-h works; flags show no value placeholder; usage writes required args bare; examples."""
+    args = [command] if command else []
+    short, long = (
+        runner.invoke(app, [*args, flag], prog_name="dynagrade") for flag in ("-h", "--help")
+    )
+    assert short.exit_code == long.exit_code == 0
+    assert short.output == long.output
+    text = short.output
+    assert "<bool>" not in text
+    usage = next(line for line in text.splitlines() if "Usage:" in line)
+    words = usage.split("Usage:")[1].split()
+    assert words[: 2 if command else 1] == ["dynagrade", command][: 2 if command else 1]
+    assert "{" not in usage
+    assert all(w.strip("[].").isupper() for w in words[2 if command else 1 :]), usage
+    assert "Examples:" in text
+    examples = text.split("Examples:")[1]
+    named = [line.strip(" │") for line in examples.splitlines() if "dynagrade " in line]
+    assert named and all(line.startswith("dynagrade ") for line in named)
+    if command:
+        assert all(f" {command}" in line for line in named)
+
+
+def test_grade_json_on_a_folder_is_an_error(assignment, tmp_path):
+    _, _, out = assignment
+    res = runner.invoke(app, ["grade", str(tmp_path), "--manifest", str(out / "manifest.json"),
+                              "--out", str(tmp_path / "r"), "--json"])  # fmt: skip
+    assert res.exit_code == 2 and "--json" in res.output and "folder" in res.output
+    assert not (tmp_path / "r").exists()
+
+
+def test_grade_out_on_a_file_is_an_error(assignment, tmp_path):
+    _, _, out = assignment
+    sub = tmp_path / "a1.yaml"
+    sub.write_text('id: "a1"\ntask: "8.1"\nvariant: "4"\nanswers: {}\n', encoding="utf-8")
+    res = runner.invoke(app, ["grade", str(sub), "--manifest", str(out / "manifest.json"),
+                              "--out", str(tmp_path / "r")])  # fmt: skip
+    assert res.exit_code == 2 and "--out" in res.output and "is a file" in res.output
+    assert not (tmp_path / "r").exists()
+
+
+def test_grade_a_missing_path_is_an_error(assignment, tmp_path):
+    _, _, out = assignment
+    res = runner.invoke(app, ["grade", str(tmp_path / "nope.yaml"),
+                              "--manifest", str(out / "manifest.json")])  # fmt: skip
+    assert res.exit_code == 2 and "nope.yaml" in res.output
+
+
+def test_solve_file_and_a_variant_together_is_an_error():
+    src = Path(__file__).parents[1] / "variants" / "8.1" / "v01.yaml"
+    res = runner.invoke(app, ["solve", "8.1", "4", "--file", str(src)])
+    assert res.exit_code == 2 and "not both" in res.output
+
+
+def test_no_cache_neither_reads_nor_writes(tmp_path, monkeypatch):
+    from dynagrade import cache
+
+    monkeypatch.setenv("DYNAGRADE_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(cache, "_enabled", None)  # the flag below sets it for the process
+    res = run("--no-cache", "solve", "8.1", "4", "--json")
+    assert res.exit_code == 0 and json.loads(res.output)["variant"] == "4"
+    assert not (tmp_path / "cache").exists()
+    monkeypatch.setattr(cache, "_enabled", None)
+    assert run("solve", "8.1", "4").exit_code == 0
+    assert list((tmp_path / "cache").rglob("*.json"))
+
+
+def test_check_a_task_on_two_processes_reports_in_table_order(tmp_path, monkeypatch):
+    """Two worker processes, results printed in the table's order (the cache is a fresh one)."""
+    monkeypatch.setenv("DYNAGRADE_CACHE", str(tmp_path / "cache"))
+    res = run("check", "8.4", "-j", "2")
+    assert res.exit_code == 0, res.output
+    lines = [line for line in res.output.splitlines() if line.startswith("ok   8.4 ")]
+    assert [line.split()[2].rstrip(":") for line in lines] == [*map(str, range(1, 31)), "example"]
+    assert "31/31 variants pass" in res.output
+    again = run("check", "8.4", "-j", "2")  # from the cache now: the same report
+    assert again.output == res.output
+
+
+def test_check_jobs_must_be_positive():
+    res = runner.invoke(app, ["check", "8.1", "-j", "0"])
+    assert res.exit_code == 2 and "--jobs" in res.output
 
 
 def test_solve_json_shape():

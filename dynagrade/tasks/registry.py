@@ -39,12 +39,16 @@ KINDS = ("key", "figure", "sheet", "check")
 
 
 class CheckResult(Protocol):
-    """One check of one variant (see ``dynagrade.tasks.t81.check.Check``)."""
+    """One check of one variant (see ``dynagrade.tasks.t81.check.Check``), read-only."""
 
-    variant: str
-    name: str
-    ok: bool
-    message: str
+    @property
+    def variant(self) -> str: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def ok(self) -> bool: ...
+    @property
+    def message(self) -> str: ...
 
 
 @dataclass(frozen=True)
@@ -96,8 +100,8 @@ class CachedTask:
     """A task type whose results go through the on-disk cache; the module is imported lazily.
 
     The file-based methods (:meth:`key_file`, :meth:`figure_file`, :meth:`sheet_file`,
-    :meth:`check_file`) look the cache up from the file's bytes alone and load the scene only to
-    build a missing entry.  The :class:`TaskType` methods take a scene from :meth:`load` or
+    :meth:`check_file`) look the cache up from the file's bytes alone and load the scene (unless
+    given) only to build a missing entry.  The :class:`TaskType` methods take a scene from :meth:`load` or
     :meth:`load_file` (which remember its file); any other attribute is the task module's own.
     """
 
@@ -160,7 +164,7 @@ class CachedTask:
         """Return what a sheet shows for the scene, cached likewise."""
         return self._through(scene, self.sheet_file, self.inner.sheet_data)
 
-    def check(self, scene: object) -> list[CheckResult]:
+    def check(self, scene: object) -> list[CheckRecord]:
         """Run (or recall) the mechanical checks of the scene."""
         return self._through(scene, self.check_file, self.inner.check)
 
@@ -171,40 +175,40 @@ class CachedTask:
         folders = dict.fromkeys([self.directory, path.parent])
         return cache.entry_digest(kind, self.id, [path, *(d / n for d in folders for n in SHARED)])
 
-    def key_file(self, path: Path) -> AnswerKey:
+    def key_file(self, path: Path, scene: object = None) -> AnswerKey:
         """Return the answer key of a variant file."""
         from dynagrade.models import AnswerKey
 
-        return self._fetch("key", path, lambda s: self.inner.answer_key(s),
+        return self._fetch("key", path, scene, lambda s: self.inner.answer_key(s),
                            lambda k: k.model_dump_json().encode(),
                            AnswerKey.model_validate_json)  # fmt: skip
 
-    def figure_file(self, path: Path) -> str:
+    def figure_file(self, path: Path, scene: object = None) -> str:
         """Return the SVG drawing of a variant file."""
-        return self._fetch("figure", path, lambda s: self.inner.figure(s),
+        return self._fetch("figure", path, scene, lambda s: self.inner.figure(s),
                            str.encode, bytes.decode)  # fmt: skip
 
-    def sheet_file(self, path: Path) -> SheetData:
+    def sheet_file(self, path: Path, scene: object = None) -> SheetData:
         """Return the sheet data of a variant file."""
         from dynagrade.models import SheetData
 
-        return self._fetch("sheet", path, lambda s: self.inner.sheet_data(s),
+        return self._fetch("sheet", path, scene, lambda s: self.inner.sheet_data(s),
                            lambda d: d.model_dump_json().encode(),
                            SheetData.model_validate_json)  # fmt: skip
 
-    def check_file(self, path: Path) -> list[CheckResult]:
+    def check_file(self, path: Path, scene: object = None) -> list[CheckRecord]:
         """Return the check results of a variant file."""
         import json
 
-        def build(scene: object) -> list[CheckResult]:
+        def build(scene: object) -> list[CheckRecord]:
             return [
                 CheckRecord(r.variant, r.name, r.ok, r.message) for r in self.inner.check(scene)
             ]
 
-        def load(raw: bytes) -> list[CheckResult]:
+        def load(raw: bytes) -> list[CheckRecord]:
             return [CheckRecord(**item) for item in json.loads(raw)]
 
-        return self._fetch("check", path, build,
+        return self._fetch("check", path, scene, build,
                            lambda rs: json.dumps([asdict(r) for r in rs]).encode(), load)  # fmt: skip
 
     def text(self, kind: str, path: Path, make: Callable[[], str]) -> str:
@@ -219,13 +223,13 @@ class CachedTask:
         self,
         kind: str,
         path: Path,
+        scene: object,
         build: Callable[[object], V],
         dump: Callable[[V], bytes],
         load: Callable[[bytes], V],
     ) -> V:
-        def make() -> V:
-            scene = self._scene_of(path)
-            return build(scene)
+        def make() -> V:  # a miss: the scene given, else the file loaded (and validated) now
+            return build(scene if scene is not None else self.inner.load_file(path))
 
         return cache.fetch(kind, self.digest(kind, path), make, dump, load)
 
@@ -233,18 +237,14 @@ class CachedTask:
         self._files[id(scene)] = (scene, path)  # keeps the scene alive, so its id stays unique
         return scene
 
-    def _scene_of(self, path: Path) -> object:
-        for scene, known in self._files.values():
-            if known == path:
-                return scene
-        return self.load_file(path)
-
-    def _through(self, scene: object, by_file: Callable[[Path], V], direct: Callable[..., V]) -> V:
+    def _through(
+        self, scene: object, by_file: Callable[[Path, object], V], direct: Callable[..., V]
+    ) -> V:
         if isinstance(scene, Path):
-            return by_file(scene)
+            return by_file(scene, scene)
         remembered = self._files.get(id(scene))
         if remembered is not None and remembered[0] is scene:
-            return by_file(remembered[1])
+            return by_file(remembered[1], scene)
         return direct(scene)  # a scene built elsewhere: no file to address it by
 
 
@@ -304,7 +304,7 @@ def workers(requested: int | None = None) -> int:
 
 def run_checks(
     jobs: Sequence[Job], processes: int = 1, advance: Callable[[], None] | None = None
-) -> Iterator[tuple[Job, list[CheckResult] | str]]:
+) -> Iterator[tuple[Job, list[CheckRecord] | str]]:
     """Check every job (cached results are recalled), yielding results in the jobs' order.
 
     A variant that cannot be loaded or solved yields its error message instead of results.
@@ -333,7 +333,7 @@ def prebuild(
     return len(missing)
 
 
-def _check_job(job: Job) -> list[CheckResult] | str:
+def _check_job(job: Job) -> list[CheckRecord] | str:
     try:
         return get_task(job.task).check_file(job.path)
     except ValueError as exc:  # a bad file, an unsolvable scene (SolveError is a ValueError)
