@@ -839,7 +839,17 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="roster size = number of submissions (default 1000; 200 with --quick)",
     )
+    ap.add_argument(
+        "--install",
+        action="store_true",
+        help="only the install-and-cache figures (warm solve, warm generate, check on 1 vs 2 "
+        "cores, grading vs libyaml); --students sets the roster of generate (default 300)",
+    )
     args = ap.parse_args(argv)
+    if args.install:
+        install_figures(args.out, runs=args.repeats or 5, students=args.students or 300,
+                        check_runs=1 if args.quick else 3)  # fmt: skip
+        return 0
     repeats = args.repeats or (1 if args.quick else 5)
     budget = args.budget if args.budget is not None else (3.0 if args.quick else 15.0)
     n_students = args.students or (200 if args.quick else 1000)
@@ -1212,6 +1222,175 @@ def print_scene_summary(s: dict, rows82: list[dict]) -> None:
     if warned:
         print("  warnings: " + ", ".join(f"{label} {n}" for label, n in warned))
     print(f"\nbenchmark wall time {fmt_s(s['benchmark_wall_s'])}")
+
+
+# --------------------------------------------------------------------------- install and cache
+
+
+def _cli(args: list[str], cache: Path, *, jobs_env: dict[str, str] | None = None) -> float:
+    """Run ``dynagrade ARGS`` in a fresh interpreter; return its wall time (it must succeed)."""
+    env = {**os.environ, "DYNAGRADE_CACHE": str(cache), **(jobs_env or {})}
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "dynagrade.cli", *args], env=env,
+                          capture_output=True, text=True, check=False)  # fmt: skip
+    wall = time.perf_counter() - start
+    if proc.returncode != 0:
+        raise RuntimeError(f"dynagrade {' '.join(args)}: {proc.stderr.strip()[-500:]}")
+    return wall
+
+
+def _median_of(runs: int, fn: Callable[[], float]) -> dict:
+    times = [fn() for _ in range(runs)]
+    return {"runs_s": times, "median_s": statistics.median(times)}
+
+
+def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, float]]:
+    """Where ``grade_folder`` spends its time: cumulative seconds of its main parts (cProfile)."""
+    import cProfile
+    import pstats
+
+    from dynagrade.batch import grade_folder
+
+    prof = cProfile.Profile()
+    prof.runcall(grade_folder, folder, manifest, scratch / "profiled")
+    stats = pstats.Stats(prof)
+    parts = {
+        "read + parse (decode, libyaml, node limits, records)": ("read_submission_with_notes",),
+        "compare numbers (pint units, tolerance)": ("compare_quantity",),
+        "compare expressions (safe parser, 64 samples)": ("compare_expression",),
+        "name mistakes": ("name_mistake",),
+        "feedback, gradebook, summary (render, atomic writes)": ("_write_outputs",),
+        "walk the folder, read bytes with limits": ("_walk", "_read_limited"),
+    }
+    out = []
+    total = max(v[3] for v in stats.stats.values())  # type: ignore[attr-defined]
+    out.append(("grade_folder (total)", total))
+    for label, names in parts.items():
+        cum = sum(v[3] for (_, _, fn), v in stats.stats.items() if fn in names)  # type: ignore[attr-defined]
+        out.append((label, cum))
+    return out
+
+
+def install_figures(out: Path, runs: int, students: int, check_runs: int) -> dict:
+    """The figures of issue 12: warm solve, warm generate, check on 1 vs 2 cores, grading cost."""
+    import yaml
+
+    from dynagrade.tasks.registry import tasks
+
+    result: dict = {
+        "machine": {
+            "python": sys.version.split()[0], "platform": platform.platform(),
+            "cpu_count": os.cpu_count(),
+            "loadavg_at_start": os.getloadavg() if hasattr(os, "getloadavg") else None,
+            "note": "a machine shared by several engineers: wall times are noisy, ratios less so",
+        },
+    }  # fmt: skip
+    scratch = tempfile.TemporaryDirectory(prefix="dynagrade-bench-install-")
+    tmp = Path(scratch.name)
+    warm = tmp / "cache-warm"
+
+    print("1/4 solve T 1 with a warm cache, per task ...", flush=True)
+    result["python_startup"] = _median_of(runs, lambda: _timed_python("pass"))
+    result["import_cli"] = _median_of(runs, lambda: _timed_python("import dynagrade.cli"))
+    solve = {}
+    for task in tasks():
+        _cli(["solve", task, "1"], warm)  # fills the cache
+        solve[task] = _median_of(runs, lambda task=task: _cli(["solve", task, "1"], warm))
+        print(f"    {task}: {solve[task]['median_s']:.3f} s", flush=True)
+    result["solve_warm"] = solve
+
+    print(f"2/4 generate of six tasks for {students} students, warm ...", flush=True)
+    roster = tmp / "roster.csv"
+    with roster.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["id", "name"])
+        w.writerows([f"s{i:04d}", f"Student {i}"] for i in range(students))
+    args = ["generate", *(a for t in tasks() for a in ("--task", t)), "--roster", str(roster)]
+    cold_s = _cli([*args, "--out", str(tmp / "class-cold")], warm)
+    gen = _median_of(
+        runs, lambda: _cli([*args, "--out", str(tmp / f"class-{time.time_ns()}")], warm)
+    )
+    result["generate_warm"] = {**gen, "students": students, "first_run_s": cold_s}
+    print(f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s", flush=True)
+
+    print("3/4 check of every variant, cold, on 1 and on 2 processes ...", flush=True)
+    check: dict = {}
+    for jobs in (1, 2):
+        check[jobs] = _median_of(check_runs, lambda jobs=jobs: _cli(
+            ["check", "-j", str(jobs)], tmp / f"cache-check-{jobs}-{time.time_ns()}"))  # fmt: skip
+        print(f"    -j {jobs}: {check[jobs]['median_s']:.1f} s", flush=True)
+    result["check_cold"] = {"j1": check[1], "j2": check[2],
+                            "speedup": check[1]["median_s"] / check[2]["median_s"]}  # fmt: skip
+
+    print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
+    from dynagrade.batch import grade_folder
+    from dynagrade.manifest import load_manifest
+
+    classroom = tmp / "class-1000"
+    roster1000 = tmp / "roster1000.csv"
+    write_roster(roster1000, 1000, [str(v) for v in range(1, 31)])
+    _cli(["generate", "--task", "8.1", "--roster", str(roster1000), "--out", str(classroom)], warm)
+    manifest = load_manifest(classroom / "manifest.json")
+    folder = tmp / "submissions"
+    write_submissions(manifest, folder)
+    files = sorted(folder.iterdir())
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+    def libyaml() -> float:
+        t0 = time.perf_counter()
+        for f in files:
+            with contextlib.suppress(yaml.YAMLError, UnicodeDecodeError):
+                yaml.load(f.read_bytes().decode("utf-8"), Loader=loader)  # CSafeLoader: safe
+        return time.perf_counter() - t0
+
+    def folder_grade() -> float:
+        t0 = time.perf_counter()
+        grade_folder(folder, manifest, tmp / f"graded-{time.time_ns()}")
+        return time.perf_counter() - t0
+
+    parse = _median_of(runs, libyaml)
+    graded = _median_of(runs, folder_grade)
+    result["grading"] = {
+        "files": len(files), "libyaml_parse": parse, "grade_folder": graded,
+        "ratio": graded["median_s"] / parse["median_s"], "loader": loader.__name__,
+        "profile_s": _grading_profile(folder, manifest, tmp),
+    }  # fmt: skip
+    result["loadavg_at_end"] = os.getloadavg() if hasattr(os, "getloadavg") else None
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "install.json").write_text(json.dumps(result, indent=2), encoding="utf-8")
+    scratch.cleanup()
+    print_install(result)
+    return result
+
+
+def _timed_python(code: str) -> float:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return time.perf_counter() - start
+
+
+def print_install(r: dict) -> None:
+    """Print the table of scripts/README.md (section "Install and cache")."""
+    m = r["machine"]
+    print(f"\nmachine: {m['platform']}, {m['cpu_count']} cores, Python {m['python']}, "
+          f"load average {m['loadavg_at_start']} at the start, {r['loadavg_at_end']} at the end")  # fmt: skip
+    print(f"python startup {r['python_startup']['median_s']:.3f} s, "
+          f"import dynagrade.cli {r['import_cli']['median_s']:.3f} s")  # fmt: skip
+    print("| figure | median | target |")
+    print("|---|---|---|")
+    for task, t in r["solve_warm"].items():
+        print(f"| `solve {task} 1`, warm cache | {t['median_s']:.3f} s | < 0.5 s |")
+    g = r["generate_warm"]
+    print(f"| `generate` 6 tasks × {g['students']} students, warm | {g['median_s']:.2f} s "
+          f"(first run {g['first_run_s']:.0f} s) | < 10 s |")  # fmt: skip
+    c = r["check_cold"]
+    print(f"| `check` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
+          f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | ≥ 1.8× |")  # fmt: skip
+    gr = r["grading"]
+    print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
+          f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | ≤ 5× |")  # fmt: skip
+    for label, secs in gr["profile_s"]:
+        print(f"    {label}: {secs:.2f} s (profiled)")
 
 
 if __name__ == "__main__":
