@@ -8,6 +8,7 @@ from dynagrade.tasks.t81.check import check_scene
 from tests.conftest import VARIANTS_81
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS_81)
 def test_every_check_passes(task81, variant):
     results = check_scene(task81.load(variant))

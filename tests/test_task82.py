@@ -15,6 +15,7 @@ VARIANTS = TASK.variant_ids()
 G = 9.81
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant):
     results = check_file(TASK.load(variant))

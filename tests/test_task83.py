@@ -37,6 +37,7 @@ def test_table_is_complete():
     assert rows["18"].determine == "h" and rows["18"].P_is_weight
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant):
     results = check_file(TASK.load(variant))

@@ -17,6 +17,7 @@ G = 9.81
 EXAMPLE = Path(__file__).parent / "scenes" / "example84.yaml"
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant):
     results = check_file(TASK.load(variant))

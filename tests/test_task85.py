@@ -14,6 +14,7 @@ from dynagrade.tasks.t85 import TASK, answers, check_file, solve
 VARIANTS = TASK.variant_ids()
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant):
     results = check_file(TASK.load(variant))

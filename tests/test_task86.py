@@ -24,6 +24,7 @@ def path(variant: str) -> Path:
     return TASK.load(variant)
 
 
+@pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant: str) -> None:
     """Both methods (ours vs sympy.physics.mechanics; closed form vs integration) and the

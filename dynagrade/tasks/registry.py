@@ -352,6 +352,15 @@ def _build_job(job: Job, kinds: tuple[str, ...]) -> str | None:
     return None
 
 
+LONGEST_FIRST = ("8.6", "8.3", "8.5", "8.2", "8.4", "8.1")
+"""Tasks by the typical cost of a variant's checks, most expensive first."""
+
+
+def _longest_first(job: Job) -> tuple[int, bool]:
+    rank = LONGEST_FIRST.index(job.task) if job.task in LONGEST_FIRST else 0
+    return rank, job.label != "example"  # a worked example is often the largest scene
+
+
 def _init_worker(cache_on: bool) -> None:
     cache.configure(enabled=cache_on)
 
@@ -378,8 +387,11 @@ def _in_pool(
         min(processes, len(jobs)), mp_context=context,
         initializer=_init_worker, initargs=(cache.enabled(),),
     ) as pool:  # fmt: skip
-        futures = [pool.submit(work, job) for job in jobs]
-        for future in futures:
+        # Longest first, so that no process is left with a long job at the end: the symbolic
+        # tasks (8.6, 8.3) before the short 8.1 solves, which fill the gaps.
+        futures = {job: pool.submit(work, job) for job in sorted(jobs, key=_longest_first)}
+        for future in futures.values():
             future.add_done_callback(lambda _: advance() if advance else None)
-        for job, future in zip(jobs, futures, strict=True):
+        for job in jobs:
+            future = futures[job]
             yield job, future.result()
