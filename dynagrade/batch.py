@@ -1,81 +1,95 @@
-"""Grade a folder of answer files against a manifest and write the gradebook.
+"""Grade a folder of answer files against a class's manifest and write the gradebooks.
 
-Every file in the folder yields exactly one row: graded, rejected (with a reason that names the
-file and the field), or duplicate; every roster student without a file yields a "missing" row.
-One bad file never stops the batch, and the folder is only ever opened read-only.
+Any layout is read (see :mod:`dynagrade.layout`): the file's own ``id`` and ``task`` decide, and
+one file may carry several tasks.  Every file yields one row per task it carries: graded,
+rejected (with a reason that names the file and the field), or duplicate; every (student, task)
+of the manifest without a file yields a "missing" row.  One bad file never stops the batch, and
+the folder is only ever opened read-only.
 
-Duplicates: when several files claim the same roster id, each one is still graded and shown in
-its own row with status ``duplicate``; the student's roster row says which files they are and
-carries no score.  No file is picked automatically (not the best, not the newest): the
-instructor decides, e.g. by deleting the stale file and re-running.
+Duplicates: when several files claim one student's task, the one modified last counts (ties:
+the last by path); the others are still graded, shown in their own rows with status
+``duplicate``, and every one of them is named in the counting row's reason.
 
-Outputs in ``out`` (each written with :func:`~dynagrade.manifest.write_atomic`, the gradebook
-last, so a crash leaves every file either the old one or the new one, never half of one)::
+Answer names are matched as written, else ignoring case where exactly one name of the sheet
+fits (the feedback says so); an unknown name close to one of the sheet's gets "did you mean".
 
-    gradebook.csv     a row per roster student (manifest order), then a row per extra file
-    grades.json       the same rows with the full Grade records
-    feedback/<id>.md  for each roster student who handed something in
-    summary.md        counts, mean score, per-answer rates, named mistakes, rejected files
+Outputs in ``out`` (each written atomically, the course gradebook last, so a crash leaves every
+file either the old one or the new one, never half of one)::
+
+    feedback/<id>.md         every student with a file whose id can be read: per task the
+                             verdicts, or why the file was refused and their own template
+    grades.json              every row with the full Grade records
+    summary.md               counts, mean score, per-answer rates, named mistakes, rejected files
+    report.html              the class report with plots (dynagrade.report_html)
+    gradebook-<task>.csv     a row per student of the task: per answer what they wrote, verdict, points
+    moodle.csv               Moodle's grade import: id number, email, a percentage per task
+    gradebook.csv            a row per student: score, max and percent per task, the total
 
 The outputs hold no timestamps and no absolute paths: the same inputs give byte-identical files.
-Stale ``feedback/*.md`` files of an earlier run (for students who no longer have a file) are
-removed, so that the folder always describes the latest run only.
+Stale ``feedback/*.md`` files of an earlier run are removed, so that the folder always
+describes the latest run only.
 """
 
 from __future__ import annotations
 
-import csv
-import errno
-import io
+import difflib
 import json
-import os
-import re
-import stat
 import sys
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Literal
 
-from dynagrade import reports
+from dynagrade import gradebook, reports
 from dynagrade.grading.grade import (
-    MAX_SUBMISSION_BYTES,
     SubmissionRejected,
     grade_submission,
-    read_submission_with_notes,
+    read_submissions_with_notes,
 )
+from dynagrade.layout import Entry, display, owner_of, read_limited, safe_name, walk
 from dynagrade.manifest import Assignment, Manifest, write_atomic
-from dynagrade.models import Grade, Submission
+from dynagrade.models import AnswerKey, Grade, Submission
+
+__all__ = ["BatchResult", "Names", "Row", "grade_file", "grade_folder", "match_names", "safe_name"]
 
 RowStatus = Literal["graded", "rejected", "duplicate", "missing"]
-ANSWER_SUFFIXES = (".yaml", ".yml")
-GRADEBOOK_COLUMNS = ("id", "name", "task", "variant", "file", "status", "score", "max", "percent")
 SHOWN_TEXT = 60
 """Untrusted text (an id, a variant) is cut to this many characters in a reason."""
-
-_OPEN_FLAGS = (
-    os.O_RDONLY
-    | getattr(os, "O_NOFOLLOW", 0)  # a symlink swapped in after listing is still refused
-    | getattr(os, "O_NONBLOCK", 0)  # a FIFO swapped in does not hang the batch
-    | getattr(os, "O_CLOEXEC", 0)
-    | getattr(os, "O_BINARY", 0)
-)
-_UNSAFE_NAME = re.compile(r"[^A-Za-z0-9._-]")
-_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+CLOSE_NAME = 0.6
+"""difflib ratio from which an unknown answer name gets "did you mean"."""
 
 
 # --------------------------------------------------------------------------- records
 
 
 @dataclass(frozen=True)
-class Row:
-    """One row of the batch: a file's grade, a roster student's standing, or a missing student.
+class Names:
+    """How a submission's answer names were matched to the sheet's.
 
-    ``status`` is the Grade's own status (graded/rejected), or ``duplicate`` (the file is graded
-    but its id is claimed by other files too), or ``missing`` (no file: ``file`` and ``grade``
-    are None).  ``task``/``variant`` are the assigned ones on a roster row, the claimed ones
-    otherwise.  A duplicate student's roster row has ``file`` None and names the files.
+    ``renamed``: (as written, as on the sheet) pairs matched ignoring case; ``ignored``: names
+    left unknown; ``suggested``: (as written, close name on the sheet) for some of those.
+    """
+
+    renamed: tuple[tuple[str, str], ...] = ()
+    suggested: tuple[tuple[str, str], ...] = ()
+    ignored: tuple[str, ...] = ()
+
+    def notes(self) -> tuple[str, ...]:
+        """Say what was matched, for the row's reason."""
+        out = [f"answer {w!r} read as {s!r} (names matched ignoring case)" for w, s in self.renamed]
+        out += [f"unknown answer {w!r}: did you mean {s!r}?" for w, s in self.suggested]
+        return tuple(out)
+
+
+@dataclass(frozen=True)
+class Row:
+    """One row of the batch: a file's grade for one task, or a student's missing task.
+
+    ``status`` is the Grade's own (graded/rejected), or ``duplicate`` (another file for the same
+    student and task counts), or ``missing`` (no file: ``file`` and ``grade`` are None).
+    ``task``/``variant`` are the assigned ones on an assignment's row (``roster``), the claimed
+    ones otherwise.
     """
 
     status: RowStatus
@@ -87,17 +101,19 @@ class Row:
     file: str | None
     grade: Grade | None
     roster: bool
+    names: Names = Names()
+    modified: int = 0
 
 
 @dataclass(frozen=True)
 class BatchResult:
     """What :func:`grade_folder` did.
 
-    ``rows``: the gradebook's rows, in its order (roster students, then extra files).
-    ``files``: one row per file found, sorted by relative path (each file exactly once).
-    ``counts``: rows by status over the files plus the missing students (adds up to
-    ``len(files)`` + missing).  ``written``: the output files, in the order written (a file
-    that already held exactly the new text is left alone but listed).
+    ``rows``: one per assignment (manifest order), then every file row that counts for none.
+    ``files``: one row per file and task it carries, sorted by relative path.
+    ``counts``: rows by status over the files plus the missing assignments.
+    ``written``: the output files, in the order written (a file that already held exactly the
+    new text is left alone but listed).
     """
 
     rows: tuple[Row, ...]
@@ -107,48 +123,85 @@ class BatchResult:
 
     @property
     def grades(self) -> tuple[Grade, ...]:
-        """The Grade of every file found, sorted by relative path."""
+        """The Grade of every file row, sorted by relative path."""
         return tuple(row.grade for row in self.files if row.grade is not None)
 
-    def row_for(self, file: str) -> Row:
-        """Return the row of a file (its relative path, '/'-separated); KeyError if none."""
+    def row_for(self, file: str, task: str | None = None) -> Row:
+        """Return the row of a file (relative, '/'-separated) and task; KeyError if none."""
         for row in self.files:
-            if row.file == file:
+            if row.file == file and (task is None or row.task == task):
                 return row
-        raise KeyError(file)
+        raise KeyError(file if task is None else f"{file} (task {task})")
 
 
 # --------------------------------------------------------------------------- one file
 
 
+def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
+    """Map the submission's unknown answer names onto the key's, ignoring case if unambiguous."""
+    expected = list(key.answers)
+    given = dict(sub.answers)
+    unknown = [n for n in given if n not in key.answers]
+    renamed = []
+    for name in unknown:
+        fits = [e for e in expected if e.casefold() == name.casefold() and e not in given]
+        rivals = [n for n in unknown if n.casefold() == name.casefold()]
+        if len(fits) == 1 and len(rivals) == 1:
+            renamed.append((name, fits[0]))
+    answers = {n: v for n, v in given.items() if n not in dict(renamed)}
+    answers.update({sheet: given[written] for written, sheet in renamed})
+    suggested = []
+    left = [e for e in expected if e not in answers]
+    folded = {e.casefold(): e for e in left}
+    for name in unknown:
+        if name in dict(renamed):
+            continue
+        close = difflib.get_close_matches(name.casefold(), list(folded), n=1, cutoff=CLOSE_NAME)
+        if close:
+            suggested.append((name, folded[close[0]]))
+    ignored = tuple(n for n in unknown if n not in dict(renamed))
+    names = Names(tuple(renamed), tuple(suggested), ignored)
+    return sub.model_copy(update={"answers": answers}), names
+
+
 @dataclass
 class _Grader:
-    """The manifest, indexed once for a batch (the roster by id; the first entry of an id wins)."""
+    """The manifest, indexed once for a batch by (student id, task)."""
 
     manifest: Manifest
-    students: dict[str, Assignment] = field(init=False)
+    assignments: dict[tuple[str, str], Assignment] = field(init=False)
+    students: dict[str, list[Assignment]] = field(init=False)
 
     def __post_init__(self) -> None:
+        self.assignments = {(a.id, a.task): a for a in self.manifest.students}
         self.students = {}
-        for student in self.manifest.students:
-            self.students.setdefault(student.id, student)
+        for a in self.manifest.students:
+            self.students.setdefault(a.id, []).append(a)
 
-    def grade(self, path: Path, file: str) -> Grade:
-        """Grade one file; every problem becomes a rejected Grade (never an exception)."""
-        sub: Submission | None = None
-        assignment: Assignment | None = None
+    def grade(self, path: Path, file: str) -> list[tuple[Grade, Names]]:
+        """Grade one file (one Grade per task it carries); never raise for a bad file."""
+        data: bytes | None = None
         try:
-            data = _read_limited(path, file)
-            sub, notes = read_submission_with_notes(data, source=file)
-            assignment = self.students.get(sub.id)
-            if assignment is None:
+            data = read_limited(path, file)
+            subs, notes = read_submissions_with_notes(data, source=file)
+        except SubmissionRejected as error:
+            return [(self.refused(file, str(error), data), Names())]
+        except Exception as error:  # a bug in reading must cost one row, not the batch
+            return [(self.refused(file, _internal(file, error), data), Names())]
+        return [self._one(sub, file, notes) for sub in subs]
+
+    def _one(self, sub: Submission, file: str, notes: Sequence[str]) -> tuple[Grade, Names]:
+        assignment = self.assignments.get((sub.id, sub.task))
+        try:
+            if sub.id not in self.students:
                 raise SubmissionRejected(
                     f"{file}: unknown student id {_show(sub.id)} (not in the manifest)"
                 )
-            if sub.task != assignment.task:
+            if assignment is None:
+                given = ", ".join(a.task for a in self.students[sub.id])
                 raise SubmissionRejected(
                     f"{file}: the file claims task {_show(sub.task, quote=False)}, "
-                    f"but task {assignment.task} was assigned to {assignment.id}"
+                    f"but that task was not assigned to {sub.id} (assigned: {given})"
                 )
             if sub.variant != _normal_variant(assignment.variant):
                 raise SubmissionRejected(
@@ -162,63 +215,63 @@ class _Grader:
                     f"{file}: the manifest has no answer key for task {assignment.task} "
                     f"variant {assignment.variant} (a broken manifest, not the student's fault)"
                 ) from None
-            return grade_submission(
-                sub, key, policy=self.manifest.policy, file=file, name=assignment.name, notes=notes
-            )
+            matched, names = match_names(sub, key)
+            grade = grade_submission(
+                matched, key, policy=self.manifest.policy, file=file, name=assignment.name,
+                notes=(*notes, *names.notes()),
+            )  # fmt: skip
+            return _in_sheet_order(grade, assignment), names
         except SubmissionRejected as error:
-            return _rejected(file, str(error), sub, assignment)
+            return _rejected(file, str(error), sub, assignment), Names()
         except Exception as error:  # a bug in grading must cost one row, not the batch
-            reason = (
-                f"{file}: internal error while grading ({type(error).__name__}: {error}); "
-                "please report it"
-            )
-            return _rejected(file, reason, sub, assignment)
+            return _rejected(file, _internal(file, error), sub, assignment), Names()
+
+    def refused(self, file: str, reason: str, data: bytes | None) -> Grade:
+        """A file that could not be read: say whose it is where its id or name tells."""
+        owner = owner_of(file, data, self.manifest)
+        known = owner.id in self.students
+        assignment = self.assignments.get((owner.id or "", owner.task or ""))
+        if known and owner.how:
+            reason += f" ({owner.how}: {owner.id}" + (f", task {owner.task})" if owner.task else ")")
+        return Grade(
+            file=file,
+            id=owner.id,
+            name=self.students[owner.id][0].name if known and owner.id else None,
+            task=owner.task,
+            variant=assignment.variant if assignment else None,
+            status="rejected",
+            reason=reason,
+            score=0.0,
+            max_score=0.0,
+        )
+
+
+def _in_sheet_order(grade: Grade, assignment: Assignment) -> Grade:
+    place = {name: n for n, name in enumerate(assignment.answers)}
+    verdicts = sorted(grade.verdicts, key=lambda v: place.get(v.name, len(place)))
+    return grade.model_copy(update={"verdicts": tuple(verdicts)})
+
+
+def _internal(file: str, error: Exception) -> str:
+    return (
+        f"{file}: internal error while grading ({type(error).__name__}: {error}); "
+        "please report it"
+    )
 
 
 def grade_file(path: Path, manifest: Manifest, *, file: str | None = None) -> Grade:
     """Grade one submission file against the manifest; never raise for a bad file.
 
     ``file`` is the name recorded in the Grade and its reasons (default: ``path`` as given).
-    A symbolic link is refused, a file over MAX_SUBMISSION_BYTES is refused unread.
+    A file of several tasks gives the Grade of its first task (see :func:`grade_file_tasks`).
     """
-    name = file if file is not None else _display(str(path))
-    return _Grader(manifest).grade(Path(path), name)
+    return grade_file_tasks(path, manifest, file=file)[0]
 
 
-def _read_limited(path: Path, file: str) -> bytes:
-    """Read a regular file, refusing it unread when it is over the limit."""
-    try:
-        fd = os.open(path, _OPEN_FLAGS)
-    except OSError as error:
-        if error.errno == errno.ELOOP:
-            raise SubmissionRejected(f"{file}: symbolic link not followed") from None
-        raise SubmissionRejected(f"{file}: cannot read the file: {_os_reason(error)}") from None
-    try:
-        info = os.fstat(fd)
-        if not stat.S_ISREG(info.st_mode):
-            raise SubmissionRejected(f"{file}: not a regular file ({_kind(info.st_mode)})")
-        if info.st_size > MAX_SUBMISSION_BYTES:
-            raise SubmissionRejected(
-                f"{file}: file too large ({info.st_size} bytes > {MAX_SUBMISSION_BYTES}); not read"
-            )
-        chunks = []
-        left = MAX_SUBMISSION_BYTES + 1
-        while left > 0:
-            chunk = os.read(fd, left)
-            if not chunk:
-                break
-            chunks.append(chunk)
-            left -= len(chunk)
-        data = b"".join(chunks)
-    except OSError as error:
-        raise SubmissionRejected(f"{file}: cannot read the file: {_os_reason(error)}") from None
-    finally:
-        os.close(fd)
-    if len(data) > MAX_SUBMISSION_BYTES:  # it grew after the size check
-        raise SubmissionRejected(
-            f"{file}: file too large (more than {MAX_SUBMISSION_BYTES} bytes); not read"
-        )
-    return data
+def grade_file_tasks(path: Path, manifest: Manifest, *, file: str | None = None) -> list[Grade]:
+    """Grade one submission file: one Grade per task it carries."""
+    name = file if file is not None else display(str(path))
+    return [grade for grade, _ in _Grader(manifest).grade(Path(path), name)]
 
 
 def _rejected(
@@ -240,44 +293,51 @@ def _rejected(
 # --------------------------------------------------------------------------- the folder
 
 
-@dataclass(frozen=True)
-class _Entry:
-    file: str  # relative, '/'-separated, printable
-    path: Path
-    problem: str | None  # why it is not read at all
-
-
 def grade_folder(
-    folder: Path, manifest: Manifest, out: Path, *, progress: bool = False
+    folder: Path,
+    manifest: Manifest,
+    out: Path,
+    *,
+    progress: bool = False,
+    excel: bool = False,
 ) -> BatchResult:
     """Grade every file under ``folder`` and write the outputs into ``out`` (see the module).
 
+    ``excel``: the gradebooks as Excel in Ukrainian or Russian opens them (UTF-8 with BOM,
+    ``;`` between cells, decimal comma); ``moodle.csv`` stays plain CSV.
     Raise ValueError if ``folder`` is not a readable directory, or if ``out`` is ``folder`` or
     inside it (the submission folder is never written to).
     """
     folder, out = Path(folder), Path(out)
     _check_paths(folder, out)
-    entries = sorted(_walk(folder), key=lambda e: e.file.split("/"))
+    entries = sorted(walk(folder), key=lambda e: e.file.split("/"))
     grader = _Grader(manifest)
-    file_grades: list[Grade] = []
+    file_rows: list[Row] = []
     with _progress(len(entries), enabled=progress) as advance:
         for entry in entries:
-            if entry.problem is not None:
-                file_grades.append(_rejected(entry.file, entry.problem, None, None))
-            else:
-                file_grades.append(grader.grade(entry.path, entry.file))
+            file_rows.extend(_rows_of(entry, grader))
             advance()
-    rows, files, accounting = _arrange(file_grades, grader)
+    rows, files, accounting = _arrange(file_rows, grader)
     counts = {status: 0 for status in reports.ROW_STATUSES}
     for row in accounting:
         counts[row.status] += 1
-    written = _write_outputs(out, manifest, grader, rows, accounting)
+    written = _write_outputs(out, grader, rows, accounting, excel=excel)
     return BatchResult(
-        rows=tuple(rows),
-        files=tuple(files),
-        counts=MappingProxyType(counts),
+        rows=tuple(rows), files=tuple(files), counts=MappingProxyType(counts),
         written=tuple(written),
-    )
+    )  # fmt: skip
+
+
+def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
+    if entry.problem is not None:
+        graded = [(_rejected(entry.file, entry.problem, None, None), Names())]
+    else:
+        graded = grader.grade(entry.path, entry.file)
+    return [
+        Row(g.status, g.reason, g.id, g.name, g.task, g.variant, g.file, g, roster=False,
+            names=names, modified=entry.modified)  # fmt: skip
+        for g, names in graded
+    ]
 
 
 def _check_paths(folder: Path, out: Path) -> None:
@@ -295,220 +355,114 @@ def _check_paths(folder: Path, out: Path) -> None:
         raise ValueError(f"the submission folder {folder} is inside {out}/feedback")
 
 
-def _walk(folder: Path, prefix: str = "") -> Iterator[_Entry]:
-    """List every entry under ``folder`` without following symbolic links."""
-    try:
-        with os.scandir(folder) as listing:
-            items = list(listing)
-    except OSError as error:
-        if not prefix:
-            raise ValueError(f"{folder}: cannot list the folder: {_os_reason(error)}") from None
-        name = prefix.rstrip("/")
-        yield _Entry(name, folder, f"{name}: cannot list the folder: {_os_reason(error)}")
-        return
-    for item in items:
-        file = prefix + _display(item.name)
-        path = Path(item.path)
-        try:
-            if item.is_symlink():
-                yield _Entry(file, path, f"{file}: symbolic link not followed")
-                continue
-            if item.is_dir(follow_symlinks=False):
-                yield from _walk(path, file + "/")
-                continue
-            mode = item.stat(follow_symlinks=False).st_mode
-        except OSError as error:
-            yield _Entry(file, path, f"{file}: cannot read the file: {_os_reason(error)}")
-            continue
-        if not stat.S_ISREG(mode):
-            yield _Entry(file, path, f"{file}: not a regular file ({_kind(mode)})")
-        elif any(part.startswith(".") for part in file.split("/")):
-            yield _Entry(
-                file,
-                path,
-                f"{file}: hidden file, not graded "
-                "(rename it without the leading '.' to have it graded)",
-            )
-        elif not item.name.lower().endswith(ANSWER_SUFFIXES):
-            yield _Entry(file, path, f"{file}: not an answer file (expected .yaml or .yml)")
-        else:
-            yield _Entry(file, path, None)
-
-
 # --------------------------------------------------------------------------- rows
 
 
-def _arrange(grades: list[Grade], grader: _Grader) -> tuple[list[Row], list[Row], list[Row]]:
-    """Return (gradebook rows, one row per file, accounting rows = files + missing)."""
-    claims: dict[str, list[Grade]] = {}
-    for grade in grades:
-        if grade.id is not None and grade.id in grader.students:
-            claims.setdefault(grade.id, []).append(grade)
-    unattributed = sum(1 for g in grades if g.id is None and g.status == "rejected")
-
-    file_rows: list[Row] = []  # by index: two odd names may print alike
-    for grade in grades:
-        claimed = claims.get(grade.id or "", [])
-        if len(claimed) > 1:
-            others = ", ".join(g.file for g in claimed if g is not grade)
-            reason = (
-                f"{grade.file}: duplicate: {len(claimed)} files claim id {grade.id} "
-                f"(also {others}); the instructor decides which one counts; "
-                f"this file: {reports.strip_source(grade.reason, grade.file)}"
-            )
-            file_rows.append(_file_row(grade, "duplicate", reason, roster=False))
-        else:
-            on_roster = grade.id in claims
-            file_rows.append(_file_row(grade, grade.status, grade.reason, roster=on_roster))
-    row_of = {id(grade): row for grade, row in zip(grades, file_rows, strict=True)}
-
-    roster_rows: list[Row] = []
-    missing_rows: list[Row] = []
-    for student in grader.students.values():
-        claimed = claims.get(student.id, [])
-        if len(claimed) == 1:
-            row = row_of[id(claimed[0])]
-            roster_rows.append(
-                Row(
-                    row.status,
-                    row.reason,
-                    student.id,
-                    student.name,
-                    student.task,
-                    student.variant,
-                    row.file,
-                    row.grade,
-                    roster=True,
-                )
-            )
+def _arrange(file_rows: list[Row], grader: _Grader) -> tuple[list[Row], list[Row], list[Row]]:
+    """Return (gradebook rows, file rows with duplicates resolved, accounting rows)."""
+    claims: dict[tuple[str, str], list[int]] = {}
+    for n, row in enumerate(file_rows):
+        pair = (row.id or "", row.task or "")
+        if pair in grader.assignments:
+            claims.setdefault(pair, []).append(n)
+    counted: dict[tuple[str, str], int] = {}
+    resolved = list(file_rows)
+    for pair, indices in claims.items():
+        winner = max(indices, key=lambda n: (file_rows[n].modified, file_rows[n].file or ""))
+        counted[pair] = winner
+        if len(indices) == 1:
+            resolved[winner] = replace(file_rows[winner], roster=True)
             continue
-        if not claimed:
-            reason = "no answer file claims this id"
-            if unattributed:
-                reason += (
-                    f" ({unattributed} rejected file{'s' if unattributed != 1 else ''} could not "
-                    "be attributed to a student; see summary.md)"
+        names = ", ".join(file_rows[n].file or "" for n in indices)
+        said = f"{len(indices)} files claim {pair[0]} task {pair[1]} ({names})"
+        best = file_rows[winner]
+        for n in indices:
+            row = file_rows[n]
+            if n == winner:
+                reason = f"{row.reason}; duplicate resolved: {said}; the latest modified counts"
+                resolved[n] = replace(row, reason=reason, roster=True)
+            else:
+                reason = (
+                    f"{row.file}: duplicate: {said}; {best.file}, modified later, counts; "
+                    f"this file: {reports.strip_source(row.reason, row.file)}"
                 )
-            status: RowStatus = "missing"
-        else:
-            names = ", ".join(g.file for g in claimed)
-            reason = (
-                f"duplicate: {len(claimed)} files claim this id ({names}); "
-                "no score is chosen, the instructor decides which file counts"
+                resolved[n] = replace(row, status="duplicate", reason=reason)
+    unattributed = sum(1 for r in file_rows if r.id is None and r.status == "rejected")
+    assignment_rows: list[Row] = []
+    missing_rows: list[Row] = []
+    for a in grader.manifest.students:
+        n = counted.get((a.id, a.task), -1)
+        if n >= 0:
+            row = resolved[n]
+            assignment_rows.append(replace(row, name=a.name, task=a.task, variant=a.variant))
+            continue
+        reason = f"no answer file for task {a.task} claims this id"
+        if unattributed:
+            plural = "s" if unattributed != 1 else ""
+            reason += (
+                f" ({unattributed} rejected file{plural} could not be attributed to a student; "
+                "see summary.md)"
             )
-            status = "duplicate"
-        row = Row(
-            status,
-            reason,
-            student.id,
-            student.name,
-            student.task,
-            student.variant,
-            None,
-            None,
-            roster=True,
-        )
-        roster_rows.append(row)
-        if status == "missing":
-            missing_rows.append(row)
-
-    extras = [row for row in file_rows if not row.roster]
-    return roster_rows + extras, file_rows, file_rows + missing_rows
-
-
-def _file_row(grade: Grade, status: RowStatus, reason: str, *, roster: bool) -> Row:
-    return Row(
-        status,
-        reason,
-        grade.id,
-        grade.name,
-        grade.task,
-        grade.variant,
-        grade.file,
-        grade,
-        roster=roster,
-    )
+        row = Row("missing", reason, a.id, a.name, a.task, a.variant, None, None, roster=True)
+        assignment_rows.append(row)
+        missing_rows.append(row)
+    extras = [row for row in resolved if not row.roster]
+    return assignment_rows + extras, resolved, resolved + missing_rows
 
 
 # --------------------------------------------------------------------------- outputs
 
 
 def _write_outputs(
-    out: Path, manifest: Manifest, grader: _Grader, rows: list[Row], accounting: list[Row]
+    out: Path, grader: _Grader, rows: list[Row], accounting: list[Row], *, excel: bool
 ) -> list[Path]:
-    answer_names = _answer_names(manifest)
+    from dynagrade import report_html
+
+    manifest = grader.manifest
     written: list[Path] = []
     feedback_dir = out / "feedback"
-    feedback = _feedback(grader, rows, accounting)
+    feedback = _feedback(grader, accounting)
     for name, text in feedback.items():
         path = feedback_dir / name
         _write_if_changed(path, text)
         written.append(path)
     _remove_stale(feedback_dir, set(feedback))
-    documents = (
-        ("grades.json", _grades_json(rows)),
+    dialect = gradebook.EXCEL if excel else gradebook.PLAIN
+    summary_rows = [reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade) for r in accounting]
+    documents: list[tuple[str, str, str]] = [
+        ("grades.json", _grades_json(rows), "utf-8"),
         (
             "summary.md",
             reports.summary_markdown(
-                [reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade) for r in accounting],
+                summary_rows,
                 roster_size=len(grader.students),
-                answer_names=answer_names,
+                answer_names=gradebook.answer_names(manifest),
             ),
+            "utf-8",
         ),
-        ("gradebook.csv", _gradebook_csv(rows, answer_names)),  # last: the one people import
-    )
-    for name, text in documents:
+        ("report.html", report_html.render(manifest, rows, accounting), "utf-8"),
+    ]
+    for task in manifest.tasks:
+        text = gradebook.task_csv(manifest, task, rows, dialect)
+        documents.append((f"gradebook-{task}.csv", text, dialect.encoding))
+    documents.append(("moodle.csv", gradebook.moodle_csv(manifest, rows), "utf-8"))
+    documents.append(("gradebook.csv", gradebook.course_csv(manifest, rows, dialect), dialect.encoding))
+    for name, text, encoding in documents:  # the course gradebook last: the one people import
         path = out / name
-        _write_if_changed(path, text)
+        _write_if_changed(path, text, encoding=encoding)
         written.append(path)
     return written
 
 
-def _write_if_changed(path: Path, text: str) -> None:
+def _write_if_changed(path: Path, text: str, *, encoding: str = "utf-8") -> None:
     """Write atomically, unless the file already holds exactly this text (a re-run)."""
     data = _printable(text)
     try:
-        if path.read_bytes() == data.encode("utf-8"):
+        if path.read_bytes() == data.encode(encoding):
             return
     except OSError:
         pass
-    write_atomic(path, data)
-
-
-def _answer_names(manifest: Manifest) -> list[str]:
-    names: dict[str, None] = {}
-    for key in manifest.keys.values():
-        names.update(dict.fromkeys(key.answers))
-    return list(names)
-
-
-def _gradebook_csv(rows: list[Row], answer_names: list[str]) -> str:
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow([*GRADEBOOK_COLUMNS, *(f"ans:{name}" for name in answer_names), "reason"])
-    for row in rows:
-        grade = row.grade
-        scored = grade is not None and grade.status == "graded" and row.file is not None
-        statuses = {v.name: v.status for v in grade.verdicts} if scored and grade else {}
-        writer.writerow(
-            [
-                *(_cell(v) for v in (row.id, row.name, row.task, row.variant, row.file)),
-                row.status,
-                reports.number(grade.score) if scored and grade else "",
-                reports.number(grade.max_score) if scored and grade else "",
-                reports.percent(grade.score, grade.max_score) if scored and grade else "",
-                *(statuses.get(name, "") for name in answer_names),
-                _cell(row.reason),
-            ]
-        )
-    return buffer.getvalue()
-
-
-def _cell(text: str | None) -> str:
-    """A text cell; one a spreadsheet would run as a formula gets a leading apostrophe."""
-    if text is None:
-        return ""
-    return "'" + text if text.startswith(_FORMULA_START) else text
+    write_atomic(path, data, encoding=encoding)
 
 
 def _grades_json(rows: list[Row]) -> str:
@@ -530,43 +484,71 @@ def _grades_json(rows: list[Row]) -> str:
     return "[\n" + ",\n".join(lines) + "\n]\n" if lines else "[]\n"
 
 
-def _feedback(grader: _Grader, rows: list[Row], accounting: list[Row]) -> dict[str, str]:
-    """Return feedback file name -> text for each roster student who handed in a file."""
-    by_id: dict[str, list[Grade]] = {}
+def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
+    """Return feedback file name -> text for each roster student with a file of theirs."""
+    by_id: dict[str, list[Row]] = {}
     for row in accounting:
-        if row.grade is not None and row.id in grader.students:
-            by_id.setdefault(row.id, []).append(row.grade)
+        if row.file is not None and row.id in grader.students:
+            by_id.setdefault(row.id, []).append(row)
     out: dict[str, str] = {}
     taken: set[str] = set()
-    for student in grader.students.values():
-        grades = by_id.get(student.id)
-        if not grades:
+    for student_id, assignments in grader.students.items():
+        own = by_id.get(student_id)
+        if not own:
             continue
-        labels = _labels(grader.manifest, student)
+        sections = []
+        for a in assignments:
+            files = [r for r in own if r.task == a.task]
+            counted = next((r for r in files if r.roster), None)
+            others = [r for r in files if not r.roster]
+            template = None if counted and counted.status == "graded" else _template(grader, a)
+            sections.append(
+                reports.FeedbackTask(
+                    task=a.task, variant=a.variant,
+                    counted=_feedback_file(counted) if counted else None,
+                    others=tuple(_feedback_file(r) for r in others),
+                    template=template, labels=_labels(grader.manifest, a),
+                )  # fmt: skip
+            )
+        stray = [r for r in own if (r.id, r.task) not in grader.assignments]
         text = reports.feedback_markdown(
-            student.id,
-            student.name,
-            [reports.FeedbackFile(g.file, g) for g in grades],
-            labels=labels,
-        )
-        out[_unique_name(student.id, taken)] = text
+            student_id, assignments[0].name, sections,
+            stray=tuple(_feedback_file(r) for r in stray),
+        )  # fmt: skip
+        out[_unique_name(student_id, taken)] = text
     return out
 
 
-def _labels(manifest: Manifest, student: Assignment) -> dict[str, str]:
+def _feedback_file(row: Row) -> reports.FeedbackFile:
+    assert row.grade is not None and row.file is not None
+    return reports.FeedbackFile(
+        row.file, row.grade, status=row.status, reason=row.reason,
+        renamed=row.names.renamed, suggested=row.names.suggested, ignored=row.names.ignored,
+    )  # fmt: skip
+
+
+def _template(grader: _Grader, a: Assignment) -> str | None:
+    """The student's own answer file to fill in, rebuilt from the manifest."""
+    from dynagrade.generate import template_text
+
     try:
-        key = manifest.key_for(student.task, student.variant)
+        key = grader.manifest.key_for(a.task, a.variant)
+    except KeyError:
+        return None
+    rows = []
+    for name in a.answers or tuple(key.answers):
+        answer = key.answers[name]
+        unit = getattr(answer, "display_unit", None) or getattr(answer, "unit", "")
+        rows.append((name, answer.label + (f", in {unit}" if unit else "")))
+    return template_text(a.id, a.name, a.task, _normal_variant(a.variant), rows)
+
+
+def _labels(manifest: Manifest, a: Assignment) -> dict[str, str]:
+    try:
+        key = manifest.key_for(a.task, a.variant)
     except KeyError:
         return {}
     return {name: answer.label for name, answer in key.answers.items()}
-
-
-def safe_name(student_id: str) -> str:
-    """Turn an id into a file name stem: only ``[A-Za-z0-9._-]``, never hidden, never empty."""
-    stem = _UNSAFE_NAME.sub("_", student_id)[:100]
-    if not stem or stem.startswith("."):
-        stem = "_" + stem
-    return stem
 
 
 def _unique_name(student_id: str, taken: set[str]) -> str:
@@ -633,11 +615,6 @@ def _show(text: str, *, quote: bool = True) -> str:
     return repr(cut) if quote else cut
 
 
-def _display(name: str) -> str:
-    """A printable file name: undecodable bytes shown as \\xNN, not as lone surrogates."""
-    return name.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
-
-
 def _printable(text: str) -> str:
     """Text safe to write as UTF-8: lone surrogates (from YAML "\\ud800" escapes) escaped."""
     try:
@@ -645,19 +622,3 @@ def _printable(text: str) -> str:
     except UnicodeEncodeError:
         return text.encode("utf-8", "backslashreplace").decode("utf-8")
     return text
-
-
-def _os_reason(error: OSError) -> str:
-    return error.strerror or str(error)
-
-
-def _kind(mode: int) -> str:
-    if stat.S_ISDIR(mode):
-        return "a directory"
-    if stat.S_ISFIFO(mode):
-        return "a named pipe"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "a device"
-    return "not a regular file"

@@ -120,19 +120,25 @@ def figure(
 @app.command()
 def generate(
     task: Annotated[list[str], typer.Option("--task", help="task id; repeat for several")],
-    roster: Annotated[Path, typer.Option("--roster", help="CSV with id,name[,variant]")],
-    out: Annotated[Path, typer.Option("--out", help="folder to write into")],
+    roster: Annotated[Path, typer.Option("--roster", help="CSV with id,name[,variant][,email]")],
+    out: Annotated[Path, typer.Option("--out", help="class folder to write into (or add to)")],
     seed: Annotated[int, typer.Option("--seed", help="seed of the variant assignment")] = 0,
+    force: Annotated[
+        bool, typer.Option("--force", help="allow changing variants or the seed already handed out")
+    ] = False,
 ) -> None:
-    """Write sheets, answer templates, the answer key and manifest.json for a roster."""
+    """Write sheets, answer templates, the answer key and manifest.json; add tasks to a class."""
     from dynagrade.algebra import SolveError
     from dynagrade.generate import generate as run
 
     try:
-        manifest = run(task, roster, out, seed=seed)
+        manifest = run(task, roster, out, seed=seed, force=force)
     except (ValueError, SolveError) as exc:
         raise _fail(str(exc)) from exc
-    typer.echo(f"{len(manifest.students)} sheets, {len(manifest.keys)} distinct variants -> {out}")
+    typer.echo(
+        f"tasks {', '.join(manifest.tasks)}: {len(manifest.students)} sheets, "
+        f"{len(manifest.keys)} distinct variants -> {out}"
+    )
     typer.echo(f"manifest: {out / 'manifest.json'}; answer key: {out / 'key.html'}")
 
 
@@ -142,9 +148,12 @@ def grade(
     manifest: Annotated[Path, typer.Option("--manifest", help="manifest.json from generate")],
     out: Annotated[Path | None, typer.Option("--out", help="results folder (for a folder)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the grade as JSON")] = False,
+    excel: Annotated[
+        bool, typer.Option("--excel", help="gradebooks for Excel: UTF-8 with BOM, ';', decimal comma")
+    ] = False,
 ) -> None:
-    """Grade one answer file, or a folder of them into a gradebook."""
-    from dynagrade.batch import grade_file, grade_folder
+    """Grade one answer file, or a folder of them (any layout) into gradebooks and a report."""
+    from dynagrade.batch import grade_file_tasks, grade_folder
     from dynagrade.manifest import load_manifest
 
     try:
@@ -155,25 +164,29 @@ def grade(
         if out is None:
             raise _fail("grading a folder needs --out RESULTS")
         try:
-            result = grade_folder(path, m, out, progress=sys.stderr.isatty())
+            result = grade_folder(path, m, out, progress=sys.stderr.isatty(), excel=excel)
         except ValueError as exc:
             raise _fail(str(exc)) from exc
         counts = ", ".join(f"{k}: {v}" for k, v in sorted(result.counts.items()))
         typer.echo(f"{len(result.rows)} rows ({counts})")
-        typer.echo(f"gradebook: {out / 'gradebook.csv'}; feedback: {out / 'feedback'}; "
-                   f"summary: {out / 'summary.md'}")  # fmt: skip
+        typer.echo(f"gradebook: {out / 'gradebook.csv'} (per task: gradebook-<task>.csv; "
+                   f"Moodle: moodle.csv); feedback: {out / 'feedback'}")  # fmt: skip
+        typer.echo(f"report: {out / 'report.html'}; summary: {out / 'summary.md'}")
         return
     if not path.exists():
         raise _fail(f"{path}: no such file or folder")
-    g = grade_file(path, m)
+    grades = grade_file_tasks(path, m)
     if as_json:
-        typer.echo(json.dumps(g.model_dump(mode="json"), indent=2, ensure_ascii=False))
+        records = [g.model_dump(mode="json") for g in grades]
+        typer.echo(json.dumps(records[0] if len(records) == 1 else records, indent=2,
+                              ensure_ascii=False))  # fmt: skip
     else:
-        typer.echo(f"{g.file}: {g.status}  {g.score:g}/{g.max_score:g}  {g.reason}".rstrip())
-        for v in g.verdicts:
-            hint = f"  [{v.mistake}]" if v.mistake else ""
-            typer.echo(f"  {v.name}: {v.status} - {v.message}{hint}")
-    if g.status == "rejected":
+        for g in grades:
+            typer.echo(f"{g.file}: {g.status}  {g.score:g}/{g.max_score:g}  {g.reason}".rstrip())
+            for v in g.verdicts:
+                hint = f"  [{v.mistake}]" if v.mistake else ""
+                typer.echo(f"  {v.name}: {v.status} - {v.message}{hint}")
+    if any(g.status == "rejected" for g in grades):
         raise typer.Exit(1)
 
 

@@ -1,10 +1,13 @@
-"""Generate a class's assignment: a variant per student, sheets, answer templates, key, manifest.
+"""Generate a class's assignment: a variant per student and task, sheets, templates, key, manifest.
 
 Deterministic: the same roster, tasks and seed give byte-identical files.  Each distinct variant is
-solved once.  Layout of ``out``::
+solved once per run.  A class folder is a course: running ``generate`` again with another task
+adds it and keeps every earlier entry of the manifest, its key and its sheets as they are; what
+was handed out (a student's variant of a task, the seed) is never changed without ``force``.
+Layout of ``out``::
 
-    manifest.json                 who has which variant, with the answer keys
-    key.html, key.md              the instructor's answer key
+    manifest.json                 who has which variant of which task, with the answer keys
+    key.html, key.md              the instructor's answer key: overview table, then per student
     sheets/<task>/<id>.html|.md   one sheet per student and task
     answers/<task>/<id>.yaml      the answer-file template, pre-filled
     figures/<task>/<variant>.svg  the drawing of each variant used
@@ -16,16 +19,25 @@ import csv
 import io
 import random
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from dynagrade import __version__
-from dynagrade.manifest import Assignment, Manifest, dump_manifest, key_id, write_atomic
-from dynagrade.models import AnswerKey, SheetData
+from dynagrade.manifest import (
+    Assignment,
+    Manifest,
+    dump_manifest,
+    key_id,
+    load_manifest,
+    write_atomic,
+)
+from dynagrade.models import AnswerKey, SheetData, UnitPolicy
 from dynagrade.tasks.registry import get_task
 
 ROSTER_COLUMNS = ("id", "name")
-OPTIONAL_COLUMNS = ("variant",)
+OPTIONAL_COLUMNS = ("variant", "email")
+MANIFEST = "manifest.json"
 
 
 @dataclass(frozen=True)
@@ -35,6 +47,7 @@ class Student:
     id: str
     name: str
     variant: str | None
+    email: str | None = None
 
 
 def read_roster(path: Path) -> list[Student]:
@@ -53,7 +66,7 @@ def read_roster(path: Path) -> list[Student]:
     unknown = [c for c in header if c not in ROSTER_COLUMNS + OPTIONAL_COLUMNS]
     if missing or unknown:
         raise ValueError(
-            f"{path}: header: expected columns id,name (and optionally variant), "
+            f"{path}: header: expected columns id,name (and optionally variant, email), "
             f"got {','.join(header) or 'nothing'}"
         )
     students: list[Student] = []
@@ -65,7 +78,11 @@ def read_roster(path: Path) -> list[Student]:
         if row["id"] in seen:
             raise ValueError(f"{path}: line {line}: id {row['id']!r} appears twice")
         seen.add(row["id"])
-        students.append(Student(row["id"], row.get("name", ""), row.get("variant") or None))
+        students.append(
+            Student(
+                row["id"], row.get("name", ""), row.get("variant") or None, row.get("email") or None
+            )
+        )
     if not students:
         raise ValueError(f"{path}: the roster has no students")
     return students
@@ -102,19 +119,28 @@ def safe_name(student_id: str) -> str:
 
 def answer_template(data: SheetData, student: Student) -> str:
     """Return the pre-filled answer file of one student's sheet."""
-    lines = [
-        f"# dynagrade answer file: task {data.task}, variant {data.variant}",
-        f"# Student: {student.name}",
-        "# Write each answer after its name, e.g.  tau: 2.50 s   (see the sheet for the format).",
-        "# Do not change id, task or variant.",
-        f"id: {_yaml_str(student.id)}",
-        f"task: {_yaml_str(data.task)}",
-        f"variant: {_yaml_str(data.variant)}",
-        "answers:",
-    ]
+    rows = []
     for row in data.asked:
         unit = "" if row.unit in ("", "—") else f", in {row.unit}"
-        lines.append(f"  {row.name}:   # {row.symbol}: {row.meaning}{unit}")
+        rows.append((row.name, f"{row.symbol}: {row.meaning}{unit}"))
+    return template_text(student.id, student.name, data.task, data.variant, rows)
+
+
+def template_text(
+    student_id: str, student_name: str, task: str, variant: str, rows: Sequence[tuple[str, str]]
+) -> str:
+    """Return an answer file to fill in: ``rows`` are (answer name, comment) in sheet order."""
+    lines = [
+        f"# dynagrade answer file: task {task}, variant {variant}",
+        f"# Student: {student_name}",
+        "# Write each answer after its name, e.g.  tau: 2.50 s   (see the sheet for the format).",
+        "# Do not change id, task or variant.",
+        f"id: {_yaml_str(student_id)}",
+        f"task: {_yaml_str(task)}",
+        f"variant: {_yaml_str(variant)}",
+        "answers:",
+    ]
+    lines += [f"  {name}:   # {comment}" for name, comment in rows]
     return "\n".join(lines) + "\n"
 
 
@@ -122,54 +148,181 @@ def _yaml_str(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def generate(task_ids: list[str], roster: Path, out: Path, *, seed: int = 0) -> Manifest:
-    """Write the assignment of ``task_ids`` for ``roster`` into ``out``; return the manifest."""
-    from dynagrade import sheets
+# --------------------------------------------------------------------------- generate
 
+
+@dataclass(frozen=True)
+class _Sheet:
+    """What one variant in use needs for sheets and the key (built once per run)."""
+
+    data: SheetData
+    key: AnswerKey
+
+
+def generate(
+    task_ids: list[str], roster: Path, out: Path, *, seed: int = 0, force: bool = False
+) -> Manifest:
+    """Write (or add) the assignment of ``task_ids`` for ``roster`` into ``out``; return the manifest.
+
+    With a manifest already in ``out`` its tasks are kept; a task named again keeps its
+    students' variants, and students new to the roster get theirs.  Raise ValueError, naming
+    every change, when the roster or the seed would change a variant already handed out (or
+    the seed itself), unless ``force``; a forced new seed re-draws every task of the folder.
+    """
     students = read_roster(roster)
-    keys: dict[str, AnswerKey] = {}
-    data_cache: dict[str, SheetData] = {}
-    assignments: list[Assignment] = []
-    key_entries = []
+    earlier = _earlier(out)
     for task_id in task_ids:
+        get_task(task_id)  # an unknown task fails before anything is written
+    tasks = list(earlier.tasks) if earlier else []
+    tasks += [t for t in dict.fromkeys(task_ids) if t not in tasks]
+    redraw = set(tasks) if earlier and earlier.seed != seed else set(task_ids)
+    entries: list[Assignment] = []
+    changes: list[str] = []
+    if earlier and earlier.seed != seed:
+        changes.append(f"the seed: {earlier.seed} -> {seed} (every task is drawn again)")
+    fresh: list[tuple[Student, str]] = []  # entries whose sheets are written in this run
+    for task_id in tasks:
+        kept = {e.id: e for e in earlier.students if e.task == task_id} if earlier else {}
+        if task_id not in redraw:
+            entries.extend(kept.values())
+            continue
         task = get_task(task_id)
         every = task.variant_ids()
-        variants = [v for v in every if v != "example"]
-        chosen = assign(students, variants, seed, allowed=every)
+        chosen = assign(students, [v for v in every if v != "example"], seed, allowed=every)
         for student, variant in zip(students, chosen, strict=True):
-            kid = key_id(task_id, variant)
-            if kid not in keys:
-                scene = task.load(variant)
-                keys[kid] = task.answer_key(scene)
-                data_cache[kid] = task.sheet_data(scene)
-                write_atomic(out / "figures" / task_id / f"{safe_name(variant)}.svg",
-                             data_cache[kid].figure_svg)  # fmt: skip
-            data = data_cache[kid]
-            name = safe_name(student.id)
-            template = answer_template(data, student)
-            figure_rel = f"../../figures/{task_id}/{safe_name(variant)}.svg"
-            sheet_base = out / "sheets" / task_id / name
-            for fmt in sheets.FORMATS:
-                text = sheets.render_sheet(
-                    data, student_id=student.id, student_name=student.name,
-                    answer_template=template, fmt=fmt, figure_file=figure_rel,
-                )  # fmt: skip
-                write_atomic(sheet_base.with_suffix(f".{fmt}"), text)
-            template_path = out / "answers" / task_id / f"{name}.yaml"
-            write_atomic(template_path, template)
-            assignments.append(Assignment(
-                id=student.id, name=student.name, task=task_id, variant=variant,
-                sheet=str(sheet_base.with_suffix(".html").relative_to(out)),
-                answer_template=str(template_path.relative_to(out)),
-            ))  # fmt: skip
-            key_entries.append(
-                sheets.key_entry(keys[kid], data, student_id=student.id, student_name=student.name)
-            )
-    write_atomic(out / "key.html", sheets.render_key(key_entries, fmt="html"))
-    write_atomic(out / "key.md", sheets.render_key(key_entries, fmt="md"))
+            old = kept.pop(student.id, None)
+            if old is not None and old.variant == variant:
+                entries.append(old)
+                continue
+            if old is not None:
+                changes.append(f"{student.id} task {task_id}: variant {old.variant} -> {variant}")
+            entries.append(_placeholder(student, task_id, variant))
+            fresh.append((student, task_id))
+        entries.extend(kept.values())  # students no longer on the roster keep what they had
+    if changes and not force:
+        raise ValueError(
+            f"{out / MANIFEST}: this would change what was already handed out: "
+            + "; ".join(changes)
+            + ". Nothing was written; run again with --force to change it."
+        )
+    built = _build(entries, earlier)
+    entries = [_complete(e, built) if (e.id, e.task) in _ids(fresh) else e for e in entries]
+    _write_sheets(out, [e for e in entries if (e.id, e.task) in _ids(fresh)], built, students)
+    _write_key(out, entries, built)
     manifest = Manifest(
-        dynagrade=__version__, seed=seed, tasks=tuple(task_ids),
-        students=tuple(assignments), keys=dict(sorted(keys.items())),
+        dynagrade=__version__,
+        seed=seed, tasks=tuple(tasks), policy=earlier.policy if earlier else UnitPolicy(),
+        students=tuple(entries), keys={k: built[k].key for k in sorted(built)},
     )  # fmt: skip
-    write_atomic(out / "manifest.json", dump_manifest(manifest))
+    write_atomic(out / MANIFEST, dump_manifest(manifest))  # last: it names only files written
     return manifest
+
+
+def _earlier(out: Path) -> Manifest | None:
+    path = out / MANIFEST
+    if not path.exists():
+        return None
+    return load_manifest(path)
+
+
+def _ids(pairs: Sequence[tuple[Student, str]]) -> set[tuple[str, str]]:
+    return {(student.id, task) for student, task in pairs}
+
+
+def _placeholder(student: Student, task_id: str, variant: str) -> Assignment:
+    """An entry whose answer names are filled in once its variant is built."""
+    name = safe_name(student.id)
+    return Assignment(
+        id=student.id, name=student.name, task=task_id, variant=variant,
+        sheet=f"sheets/{task_id}/{name}.html", answer_template=f"answers/{task_id}/{name}.yaml",
+        answers=(), email=student.email,
+    )  # fmt: skip
+
+
+def _complete(entry: Assignment, built: dict[str, _Sheet]) -> Assignment:
+    data = built[key_id(entry.task, entry.variant)].data
+    return entry.model_copy(update={"answers": tuple(row.name for row in data.asked)})
+
+
+def _build(entries: Sequence[Assignment], earlier: Manifest | None) -> dict[str, _Sheet]:
+    """Load every variant in use once: its sheet data, and its key unless the manifest has it."""
+    built: dict[str, _Sheet] = {}
+    for entry in entries:
+        kid = key_id(entry.task, entry.variant)
+        if kid in built:
+            continue
+        task = get_task(entry.task)
+        scene = task.load(entry.variant)
+        key = earlier.keys.get(kid) if earlier else None
+        built[kid] = _Sheet(task.sheet_data(scene), key or task.answer_key(scene))
+    return built
+
+
+def _write_sheets(
+    out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet], roster: list[Student]
+) -> None:
+    from dynagrade import sheets
+
+    by_id = {s.id: s for s in roster}
+    figures: set[str] = set()
+    for entry in entries:
+        kid = key_id(entry.task, entry.variant)
+        data = built[kid].data
+        figure = f"figures/{entry.task}/{safe_name(entry.variant)}.svg"
+        if figure not in figures:
+            write_atomic(out / figure, data.figure_svg)
+            figures.add(figure)
+        template = answer_template(data, by_id[entry.id])
+        sheet = Path(entry.sheet)
+        for fmt in sheets.FORMATS:
+            text = sheets.render_sheet(
+                data, student_id=entry.id, student_name=entry.name, answer_template=template,
+                fmt=fmt, figure_file=f"../../{figure}",
+            )  # fmt: skip
+            write_atomic(out / sheet.with_suffix(f".{fmt}"), text)
+        write_atomic(out / entry.answer_template, template)
+
+
+@dataclass(frozen=True)
+class KeyOverviewRow:
+    """One row of the key's overview: a task's variant in use, its answers, who has it."""
+
+    task: str
+    variant: str
+    answers: tuple[object, ...]  # sheets.KeyRow
+    students: tuple[str, ...]
+
+
+def key_overview(entries: Sequence[Assignment], built: dict[str, _Sheet]) -> list[KeyOverviewRow]:
+    """Return the overview rows: by task (manifest order), then variant (table order)."""
+    from dynagrade import sheets
+
+    who: dict[str, list[str]] = {}
+    for entry in entries:
+        who.setdefault(key_id(entry.task, entry.variant), []).append(f"{entry.name} ({entry.id})")
+    order = {task: n for n, task in enumerate(dict.fromkeys(e.task for e in entries))}
+
+    def place(kid: str) -> tuple[int, int, str]:
+        task, variant = kid.split("/", 1)
+        return order[task], int(variant) if variant.isdigit() else 10**6, variant
+
+    rows = []
+    for kid in sorted(who, key=place):
+        task, variant = kid.split("/", 1)
+        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(built[kid].key), tuple(who[kid])))
+    return rows
+
+
+def _write_key(out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet]) -> None:
+    from dynagrade import sheets
+
+    blocks = [
+        sheets.key_entry(
+            built[key_id(e.task, e.variant)].key, built[key_id(e.task, e.variant)].data,
+            student_id=e.id, student_name=e.name,
+        )  # fmt: skip
+        for e in entries
+    ]
+    overview = key_overview(entries, built)
+    for fmt in sheets.FORMATS:
+        write_atomic(out / f"key.{fmt}", sheets.render_key(blocks, fmt=fmt, overview=overview))

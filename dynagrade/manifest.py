@@ -1,7 +1,9 @@
-"""The assignment manifest: who has which variant, with the computed answer keys.
+"""The assignment manifest: who has which variant of which task, with the computed answer keys.
 
-``generate`` writes it once; grading reads only it (never the solver), so a class is graded
-against exactly the keys its sheets were made from, however the solver changes later.
+``generate`` writes it and adds tasks to it over a term; grading reads only it (never the
+solver), so a class is graded against exactly the keys its sheets were made from, however the
+solver changes later.  An assignment is keyed by (student id, task): one student has one entry
+per task handed out.
 """
 
 from __future__ import annotations
@@ -11,13 +13,17 @@ import os
 import tempfile
 from pathlib import Path
 
-from pydantic import ValidationError
+from pydantic import ValidationError, model_validator
 
 from dynagrade.models import AnswerKey, Record, UnitPolicy, describe_validation
 
 
 class Assignment(Record):
-    """One student's sheet: the variant given and the files written for it."""
+    """One student's sheet of one task: the variant given and the files written for it.
+
+    ``answers`` are the answer names in the order the sheet asks them (the key's own order is
+    not kept by JSON); ``email`` comes from the roster when it has that column.
+    """
 
     id: str
     name: str
@@ -25,10 +31,12 @@ class Assignment(Record):
     variant: str
     sheet: str
     answer_template: str
+    answers: tuple[str, ...]
+    email: str | None = None
 
 
 class Manifest(Record):
-    """Everything grading needs: the roster's assignments, the keys and the unit policy."""
+    """Everything grading needs: the assignments (one per student and task), keys, unit policy."""
 
     dynagrade: str
     seed: int
@@ -37,9 +45,27 @@ class Manifest(Record):
     students: tuple[Assignment, ...]
     keys: dict[str, AnswerKey]
 
+    @model_validator(mode="after")
+    def _one_entry_per_student_and_task(self) -> Manifest:
+        seen: set[tuple[str, str]] = set()
+        for entry in self.students:
+            if (entry.id, entry.task) in seen:
+                raise ValueError(f"student {entry.id!r} has two entries for task {entry.task}")
+            if entry.task not in self.tasks:
+                raise ValueError(f"student {entry.id!r}: task {entry.task} is not in tasks")
+            seen.add((entry.id, entry.task))
+        return self
+
     def key_for(self, task: str, variant: str) -> AnswerKey:
         """Return the key of a task's variant (KeyError if the manifest has none)."""
         return self.keys[key_id(task, variant)]
+
+    def assignment(self, student_id: str, task: str) -> Assignment | None:
+        """Return the entry of a student's task, or None if that task was not handed to them."""
+        for entry in self.students:
+            if entry.id == student_id and entry.task == task:
+                return entry
+        return None
 
 
 def key_id(task: str, variant: str) -> str:
@@ -60,12 +86,30 @@ def load_manifest(path: Path) -> Manifest:
         raise ValueError(f"{path}: {describe_validation(exc)}") from exc
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write a text file so that a reader sees the old file or the new one, never half of it."""
+def current_umask() -> int:
+    """Return the process's umask (read from /proc where it can be, without changing it)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)  # no getter elsewhere: set and restore at once
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(path: Path, text: str, *, encoding: str = "utf-8") -> None:
+    """Write a text file so that a reader sees the old file or the new one, never half of it.
+
+    The file gets the permissions an ordinary ``open`` would give (``0o666 & ~umask``, so 0644
+    under umask 0022): mkstemp's private 0600 would keep sheets and feedback from being shared.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+        os.fchmod(fd, 0o666 & ~current_umask())
+        with os.fdopen(fd, "w", encoding=encoding, newline="\n") as fh:
             fh.write(text)
         os.replace(tmp, path)
     except BaseException:

@@ -65,45 +65,88 @@ def strip_source(reason: str, file: str | None) -> str:
 
 @dataclass(frozen=True)
 class FeedbackFile:
-    """One file a student handed in, as feedback shows it: its grade, or why it was not graded."""
+    """One file a student handed in, as feedback shows it: its grade, or why it was not graded.
+
+    ``status``/``reason`` are the batch row's (``duplicate`` for a file that does not count);
+    ``renamed``, ``suggested`` and ``ignored`` say how answer names were matched (see
+    :class:`dynagrade.batch.Names`).
+    """
 
     file: str
     grade: Grade
+    status: str = ""
+    reason: str = ""
+    renamed: tuple[tuple[str, str], ...] = ()
+    suggested: tuple[tuple[str, str], ...] = ()
+    ignored: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class FeedbackTask:
+    """What a student is told about one task: the file that counts, the others, a template."""
+
+    task: str
+    variant: str
+    counted: FeedbackFile | None
+    others: tuple[FeedbackFile, ...] = ()
+    template: str | None = None  # shown when no file of theirs was graded
+    labels: Mapping[str, str] | None = None
 
 
 def feedback_markdown(
     student_id: str,
     student_name: str,
-    files: Sequence[FeedbackFile],
+    tasks: Sequence[FeedbackTask],
     *,
-    labels: Mapping[str, str] | None = None,
+    stray: Sequence[FeedbackFile] = (),
 ) -> str:
-    """Return a student's feedback: per answer the status, the message, the mistake, the score.
+    """Return a student's feedback: per task the verdicts, or why a file was refused.
 
-    With several files (a duplicate id) each one is shown and the student is told that the
-    instructor decides which one counts; no score is chosen here.
+    ``stray``: files with the student's id that belong to none of their tasks (an unreadable
+    task, a task not assigned to them).  A task whose file was refused, or that has no file
+    while others have, shows the student's own answer file to fill in.
     """
-    labels = labels or {}
     lines = [f"# Feedback: {md(student_name)} ({md(student_id)})", ""]
-    if len(files) > 1:
-        names = ", ".join(code(f.file) for f in files)
-        lines += [
-            f"Several files claim your id: {names}. Each one is graded below; your instructor "
-            "decides which one counts.",
-            "",
-        ]
-    for entry in files:
-        lines += _feedback_file(entry, labels, several=len(files) > 1)
+    for section in tasks:
+        lines += _feedback_task(section)
+    if stray:
+        lines += ["## Files that belong to none of your tasks", ""]
+        for entry in stray:
+            lines += [f"- {code(entry.file)}: {md(strip_source(entry.grade.reason, entry.file))}"]
+        lines += ["", "Write the task and variant your sheet gives (see the answer files above).", ""]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
-def _feedback_file(entry: FeedbackFile, labels: Mapping[str, str], *, several: bool) -> list[str]:
-    grade = entry.grade
-    lines: list[str] = []
-    if several:
-        lines += [f"## File {code(entry.file)}", ""]
+def _feedback_task(section: FeedbackTask) -> list[str]:
+    lines = [f"## Task {md(section.task)}, variant {md(section.variant)}", ""]
+    counted = section.counted
+    if counted is None:
+        lines += ["No file for this task was received.", ""]
     else:
-        lines += [f"File: {code(entry.file)}", ""]
+        lines += _feedback_file(counted, section.labels or {})
+    if section.others:
+        names = ", ".join(code(f.file) for f in section.others)
+        lines += [
+            f"Other files for this task: {names}. They do not count: when several files are "
+            "handed in for one task, the one modified last counts.",
+            "",
+        ]
+    if section.template is not None:
+        fence = "`" * max(3, max((len(m) for m in re.findall(r"`+", section.template)), default=0) + 1)
+        lines += [
+            "A valid answer file for this task looks like this (your own template):",
+            "",
+            f"{fence}yaml",
+            section.template.rstrip("\n"),
+            fence,
+            "",
+        ]
+    return lines
+
+
+def _feedback_file(entry: FeedbackFile, labels: Mapping[str, str]) -> list[str]:
+    grade = entry.grade
+    lines = [f"File: {code(entry.file)}", ""]
     if grade.status != "graded":
         reason = strip_source(grade.reason, grade.file)
         lines += [
@@ -114,25 +157,42 @@ def _feedback_file(entry: FeedbackFile, labels: Mapping[str, str], *, several: b
         ]
         return lines
     lines += [
-        f"Task {md(grade.task)}, variant {md(grade.variant)}.",
-        "",
         f"**Score: {number(grade.score)} / {number(grade.max_score)}**"
         + (f" ({percent(grade.score, grade.max_score)} %)" if grade.max_score > 0 else ""),
         "",
     ]
+    written = {sheet: as_written for as_written, sheet in entry.renamed}
+    guesses: dict[str, list[str]] = {}
+    for as_written, sheet in entry.suggested:
+        guesses.setdefault(sheet, []).append(as_written)
     for verdict in grade.verdicts:
-        heading = "###" if several else "##"
-        lines += _feedback_verdict(verdict, labels.get(verdict.name), heading=heading)
+        lines += _feedback_verdict(
+            verdict, labels.get(verdict.name), written.get(verdict.name), guesses.get(verdict.name)
+        )
+    suggested = {w for w, _ in entry.suggested}
+    others = [n for n in entry.ignored if n not in suggested]
+    if others:
+        shown = ", ".join(code(n) for n in others)
+        lines += [f"Answers not on your sheet were ignored: {shown}.", ""]
     return lines
 
 
-def _feedback_verdict(verdict: Verdict, label: str | None, *, heading: str) -> list[str]:
+def _feedback_verdict(
+    verdict: Verdict, label: str | None, written: str | None, guesses: list[str] | None
+) -> list[str]:
     title = md(verdict.name) + (f" ({md(label)})" if label and label != verdict.name else "")
-    lines = [f"{heading} {title}: {verdict.status}", ""]
+    lines = [f"### {title}: {verdict.status}", ""]
+    if written is not None:
+        lines.append(
+            f"- read from {code(written)}: answer names are matched ignoring case here, "
+            f"but write {code(verdict.name)} as the sheet does"
+        )
     if verdict.received is not None and verdict.received.strip():
         lines.append(f"- your answer: {code(verdict.received)}")
     if verdict.status != "correct":
         lines.append(f"- {md(verdict.message)}")
+    for guess in guesses or ():
+        lines.append(f"- you wrote an answer named {code(guess)}: did you mean {code(verdict.name)}?")
     if verdict.mistake is not None:
         lines.append(f"- likely mistake: {md(verdict.mistake)}")
     lines += [f"- score: {number(verdict.score)} / {number(verdict.weight)}", ""]

@@ -131,9 +131,13 @@ def render_sheet(
     return render_sheets([sheet], fmt=fmt)
 
 
-def render_key(entries: Sequence[KeyEntry], *, fmt: Format) -> str:
-    """Render the answer key: one section per student (or variant), answers and steps."""
-    return _render("key", fmt, entries=list(entries))
+def render_key(
+    entries: Sequence[KeyEntry], *, fmt: Format, overview: Sequence[object] = ()
+) -> str:
+    """Render the answer key: an overview table (``overview`` rows, see
+    :class:`dynagrade.generate.KeyOverviewRow`), then one section per student, answers and steps.
+    """
+    return _render("key", fmt, entries=list(entries), overview=list(overview))
 
 
 def _sig_numbers(expr: str) -> str:

@@ -73,6 +73,7 @@ def _manifest(tau_tolerance: Tolerance = TAU_TOLERANCE) -> Manifest:
                 variant=variant,
                 sheet=f"{sid}.md",
                 answer_template=f"{sid}.yaml",
+                answers=("tau", "h"),
             )
             for sid, name, variant in STUDENTS
         ),
@@ -91,7 +92,7 @@ EXPECTED = {
     "s1.yaml": "graded",  # correct
     "s2.yaml": "graded",  # partly right
     "s3.yaml": "graded",  # tau from g = 10
-    "s4-first.yaml": "duplicate",
+    "s4-first.yaml": "graded",  # modified last: it counts
     "s4-second.yml": "duplicate",
     "s6.yaml": "rejected",  # wrong variant
     "s7.yaml": "graded",  # cp1251
@@ -116,8 +117,8 @@ REASONS = {
     "empty.yaml": "not empty",
     "sub/link.yaml": "symbolic link not followed",
     "sub/deep.YAML": "unknown student id 'nobody'",
-    "s4-first.yaml": "s4-second.yml",
-    "s4-second.yml": "s4-first.yaml",
+    "s4-first.yaml": "duplicate resolved: 2 files claim s4 task 8.1 (s4-first.yaml, s4-second.yml)",
+    "s4-second.yml": "s4-first.yaml, modified later, counts",
 }
 
 
@@ -129,6 +130,8 @@ def _make_folder(root: Path) -> Path:
     (folder / "s3.yaml").write_bytes(_answers("s3", "2.474 s", "1.25 m"))
     (folder / "s4-first.yaml").write_bytes(_answers("s4", "2.5 s", "1.25 m"))
     (folder / "s4-second.yml").write_bytes(_answers("s4", "3 s", "1.25 m"))
+    os.utime(folder / "s4-first.yaml", ns=(2_000_000_000_000_000_000, 2_000_000_000_000_000_000))
+    os.utime(folder / "s4-second.yml", ns=(1_000_000_000_000_000_000, 1_000_000_000_000_000_000))
     (folder / "s6.yaml").write_bytes(_answers("s6", "2.5 s", "1.25 m", variant="5"))
     cyrillic = "# Відповідь Олі\n" + _answers("s7", "2.5 с", "1.25 m").decode()
     (folder / "s7.yaml").write_bytes(cyrillic.replace("2.5 с", "2.5 s").encode("cp1251"))
@@ -174,7 +177,7 @@ def batch(tmp_path: Path) -> tuple[Path, Path, BatchResult]:
 
 
 def _gradebook(out: Path) -> list[dict[str, str]]:
-    text = (out / "gradebook.csv").read_bytes().decode("utf-8")
+    text = (out / "gradebook-8.1.csv").read_bytes().decode("utf-8")
     assert "\r" not in text and not text.startswith("\ufeff")
     return list(csv.DictReader(io.StringIO(text)))
 
@@ -188,13 +191,13 @@ def test_every_file_has_exactly_one_row(batch: tuple[Path, Path, BatchResult]) -
     for file, status in EXPECTED.items():
         row = result.row_for(file)
         assert row.status == status, (file, row.reason)
-        if status != "graded":
+        if status not in ("graded",):
             assert file in row.reason, row.reason
         if file in REASONS:
             assert REASONS[file] in row.reason, row.reason
     gradebook_files = [row.file for row in result.rows if row.file is not None]
-    assert sorted(gradebook_files) == sorted(EXPECTED)  # each file once in the gradebook too
-    assert result.counts == {"graded": 4, "rejected": 10, "duplicate": 2, "missing": 1}
+    assert sorted(gradebook_files) == sorted(EXPECTED)  # each file once in grades.json too
+    assert result.counts == {"graded": 5, "rejected": 10, "duplicate": 1, "missing": 1}
 
 
 def test_rows_are_sorted_by_relative_path(batch: tuple[Path, Path, BatchResult]) -> None:
@@ -267,15 +270,26 @@ def test_progress_is_silent_off_a_terminal(
     assert captured.out == "" and captured.err == ""
 
 
-def test_duplicates_are_not_resolved(batch: tuple[Path, Path, BatchResult]) -> None:
+def test_the_latest_duplicate_counts(batch: tuple[Path, Path, BatchResult]) -> None:
     _, out, result = batch
     roster = {row.id: row for row in result.rows if row.roster}
-    assert roster["s4"].status == "duplicate" and roster["s4"].grade is None
+    assert roster["s4"].status == "graded" and roster["s4"].file == "s4-first.yaml"
+    assert roster["s4"].grade is not None and roster["s4"].grade.score == 1.5
     assert "s4-first.yaml" in roster["s4"].reason and "s4-second.yml" in roster["s4"].reason
-    book = {row["file"]: row for row in _gradebook(out)}
-    s4_roster = next(row for row in _gradebook(out) if row["id"] == "s4" and not row["file"])
-    assert s4_roster["status"] == "duplicate" and s4_roster["score"] == ""
-    assert book["s4-first.yaml"]["score"] == "1.5" and book["s4-second.yml"]["score"] == "0.5"
+    book = [row for row in _gradebook(out) if row["id"] == "s4"]
+    assert len(book) == 1 and book[0]["file"] == "s4-first.yaml" and book[0]["score"] == "1.5"
+    assert "s4-second.yml" in book[0]["reason"]
+
+
+def test_duplicate_ties_go_to_the_last_path(tmp_path: Path) -> None:
+    (tmp_path / "in").mkdir()
+    for name, tau in (("a.yaml", "2.5 s"), ("b.yaml", "3 s")):
+        path = tmp_path / "in" / name
+        path.write_bytes(_answers("s1", tau, "1.25 m"))
+        os.utime(path, ns=(10**18, 10**18))
+    result = grade_folder(tmp_path / "in", _manifest(), tmp_path / "out")
+    assert result.row_for("b.yaml").status == "graded"
+    assert result.row_for("a.yaml").status == "duplicate"
 
 
 # --------------------------------------------------------------------------- outputs
@@ -284,24 +298,29 @@ def test_duplicates_are_not_resolved(batch: tuple[Path, Path, BatchResult]) -> N
 def test_gradebook(batch: tuple[Path, Path, BatchResult]) -> None:
     _, out, _ = batch
     rows = _gradebook(out)
-    header = next(csv.reader(io.StringIO((out / "gradebook.csv").read_text("utf-8"))))
+    header = next(csv.reader(io.StringIO((out / "gradebook-8.1.csv").read_text("utf-8"))))
     assert header == [
-        *("id", "name", "task", "variant", "file", "status", "score", "max", "percent"),
-        *("ans:tau", "ans:h", "reason"),
+        *("id", "name", "variant", "file", "status", "score", "max", "percent"),
+        *("tau", "tau verdict", "tau points", "h", "h verdict", "h points", "reason"),
     ]
-    roster = rows[: len(STUDENTS)]
-    assert [row["id"] for row in roster] == [sid for sid, _, _ in STUDENTS]
-    by_id = {row["id"]: row for row in roster}
+    assert [row["id"] for row in rows] == [sid for sid, _, _ in STUDENTS]  # one row each
+    by_id = {row["id"]: row for row in rows}
     assert by_id["s1"]["status"] == "graded" and by_id["s1"]["percent"] == "100.0"
-    assert by_id["s2"]["ans:tau"] == "correct" and by_id["s2"]["ans:h"] == "wrong"
+    assert (by_id["s1"]["tau"], by_id["s1"]["h"]) == ("2.50 s", "125 cm")
+    assert by_id["s2"]["tau"] == "2.498 s"  # normalised: the decimal comma read as a point
+    assert by_id["s2"]["tau verdict"] == "correct" and by_id["s2"]["h verdict"] == "wrong"
+    assert (by_id["s2"]["tau points"], by_id["s2"]["h points"]) == ("1", "0")
     assert by_id["s2"]["score"] == "1" and by_id["s2"]["max"] == "1.5"
     assert by_id["s5"]["status"] == "missing" and by_id["s5"]["file"] == ""
     assert by_id["s6"]["status"] == "rejected" and by_id["s6"]["variant"] == "4"
     assert by_id["s7"]["name"] == "Оля Коваль"
-    extras = rows[len(STUDENTS) :]
-    assert {row["file"] for row in extras} == {
-        f for f, status in EXPECTED.items() if status != "graded" and f != "s6.yaml"
-    }
+    course = list(csv.DictReader(io.StringIO((out / "gradebook.csv").read_text("utf-8"))))
+    assert [row["id"] for row in course] == [sid for sid, _, _ in STUDENTS]
+    s2 = next(row for row in course if row["id"] == "s2")
+    assert (s2["8.1 score"], s2["8.1 max"], s2["8.1 %"]) == ("1", "1.5", "66.7")
+    assert (s2["total"], s2["total max"], s2["total %"]) == ("1", "1.5", "66.7")
+    s5 = next(row for row in course if row["id"] == "s5")
+    assert s5["8.1 score"] == "" and s5["total"] == "0" and s5["notes"] == "8.1: missing"
 
 
 def test_grades_json_follows_the_gradebook(batch: tuple[Path, Path, BatchResult]) -> None:
@@ -325,7 +344,7 @@ def test_feedback_hides_the_reference(batch: tuple[Path, Path, BatchResult]) -> 
         assert "2.4977" not in text and "2.498" not in text
     assert "1.25" not in s2  # h was wrong for s2: its reference stays hidden
     s4 = (out / "feedback" / "s4.md").read_text("utf-8")
-    assert "s4-first.yaml" in s4 and "s4-second.yml" in s4 and "instructor" in s4
+    assert "s4-first.yaml" in s4 and "s4-second.yml" in s4 and "modified last" in s4
     s6 = (out / "feedback" / "s6.md").read_text("utf-8")
     assert "Not graded" in s6 and "variant 5" in s6
 
@@ -333,7 +352,7 @@ def test_feedback_hides_the_reference(batch: tuple[Path, Path, BatchResult]) -> 
 def test_summary(batch: tuple[Path, Path, BatchResult]) -> None:
     _, out, _ = batch
     summary = (out / "summary.md").read_text("utf-8")
-    assert "| missing | 1 |" in summary and "| duplicate | 2 |" in summary
+    assert "| missing | 1 |" in summary and "| duplicate | 1 |" in summary
     assert "- g=10: 1 answer" in summary
     assert "- s5" in summary
     for file, status in EXPECTED.items():
@@ -421,10 +440,14 @@ def test_hostile_text_stays_inert(tmp_path: Path) -> None:
     (tmp_path / "in" / "b.yaml").write_bytes(
         b'id: "s1"\ntask: "8.1"\nvariant: 4\nanswers: {tau: "\\ud800 s", h: "`x` *y*"}\n'
     )
+    (tmp_path / "in" / "c.yaml").write_bytes(
+        b'id: "s2"\ntask: "8.1"\nvariant: 4\nanswers: {tau: "=HYPERLINK(2)", h: "@x"}\n'
+    )
     result = grade_folder(tmp_path / "in", _manifest(), tmp_path / "out")
     assert result.row_for("a.yaml").status == "rejected"
     book = _gradebook(tmp_path / "out")
-    assert next(r for r in book if r["file"] == "a.yaml")["id"] == "'=HYPERLINK(1)"
+    s2 = next(r for r in book if r["file"] == "c.yaml")
+    assert (s2["tau"], s2["h"]) == ("'=HYPERLINK(2)", "'@x")
     # A lone surrogate cannot be written as UTF-8: the reader refuses the file, naming it.
     surrogate = result.row_for("b.yaml")
     assert surrogate.status == "rejected" and surrogate.reason.startswith("b.yaml: ")

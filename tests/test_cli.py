@@ -155,11 +155,15 @@ def test_grade_one_file_and_a_folder(assignment, tmp_path):
     assert res.exit_code == 0, res.output
     assert _digest(folder) == before
     rows = list(
-        csv.DictReader((results / "gradebook.csv").read_text(encoding="utf-8").splitlines())
+        csv.DictReader((results / "gradebook-8.1.csv").read_text(encoding="utf-8").splitlines())
     )
-    by_file = {r["file"]: r for r in rows if r["file"]}
-    assert by_file["a1.yaml"]["status"] == "graded" and by_file["junk.yaml"]["status"] == "rejected"
-    assert {r["id"] for r in rows if r["status"] == "missing"} == {"b2", "c3"}
+    assert [(r["id"], r["file"], r["status"]) for r in rows] == [
+        ("a1", "a1.yaml", "graded"), ("b2", "", "missing"), ("c3", "", "missing")
+    ]  # fmt: skip
+    records = json.loads((results / "grades.json").read_text(encoding="utf-8"))
+    junk = next(r for r in records if r["file"] == "junk.yaml")
+    assert junk["status"] == "rejected" and "binary" in junk["reason"]
+    assert "report.html" in res.output
 
 
 def test_grade_folder_needs_out(assignment, tmp_path):

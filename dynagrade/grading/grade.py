@@ -105,6 +105,10 @@ def read_submission_with_notes(data: bytes, *, source: str) -> tuple[Submission,
     """Parse a submission file; also return notes on how it was read (e.g. its encoding)."""
     text, notes = _decode(data, source)
     document = _load_yaml(text, source)
+    return _submission(document, source), notes
+
+
+def _submission(document: object, source: str) -> Submission:
     if not isinstance(document, dict):
         kind = "empty" if document is None else f"a {type(document).__name__}"
         raise SubmissionRejected(f"{source}: the file must be a mapping of {_keys()}, not {kind}")
@@ -119,7 +123,7 @@ def read_submission_with_notes(data: bytes, *, source: str) -> tuple[Submission,
         answers = {}
     if not isinstance(answers, dict):
         raise SubmissionRejected(f"{source}: 'answers' must be a mapping of name: value")
-    submission = Submission(
+    return Submission(
         id=_text_field(document["id"], "id", source),
         task=_text_field(document["task"], "task", source),
         variant=_text_field(document["variant"], "variant", source),
@@ -128,7 +132,55 @@ def read_submission_with_notes(data: bytes, *, source: str) -> tuple[Submission,
             for name, v in answers.items()
         },
     )
-    return submission, notes
+
+
+# --------------------------------------------------------------------------- several tasks
+
+COURSE_KEYS = ("id", "tasks")
+TASK_KEYS = ("variant", "answers")
+
+
+def read_submissions_with_notes(
+    data: bytes, *, source: str
+) -> tuple[tuple[Submission, ...], tuple[str, ...]]:
+    """Parse a file of one task, or of several for one student::
+
+        id: "s01"
+        tasks:
+          "8.1": {variant: "4", answers: {alpha: 30 deg, T: 2 s}}
+          "8.2": {variant: "17", answers: {v1: 1.2 m/s, a1: 0.4 m/s^2}}
+
+    Return one Submission per task (in file order) and the notes on how the file was read.
+    """
+    text, notes = _decode(data, source)
+    document = _load_yaml(text, source)
+    if not (isinstance(document, dict) and "tasks" in document):
+        return (_submission(document, source),), notes
+    for key in document:
+        if key not in COURSE_KEYS:
+            raise SubmissionRejected(
+                f"{source}: unknown key {str(key)!r} (a file of several tasks has id, tasks)"
+            )
+    if "id" not in document:
+        raise SubmissionRejected(f"{source}: missing key 'id'")
+    tasks = document["tasks"]
+    if not isinstance(tasks, dict) or not tasks:
+        raise SubmissionRejected(f"{source}: 'tasks' must map each task to its variant and answers")
+    submissions = []
+    for task, entry in tasks.items():
+        where = f"{source}: tasks.{task}"
+        if not isinstance(entry, dict):
+            raise SubmissionRejected(f"{where} must be a mapping of variant, answers")
+        for key in entry:
+            if key not in TASK_KEYS:
+                raise SubmissionRejected(f"{where}: unknown key {str(key)!r} (expected variant, answers)")
+        missing = [key for key in TASK_KEYS if key not in entry]
+        if missing:
+            raise SubmissionRejected(f"{where}: missing key {missing[0]!r}")
+        submissions.append(
+            _submission({"id": document["id"], "task": task, **entry}, f"{source} (task {task})")
+        )
+    return tuple(submissions), notes
 
 
 def _decode(data: bytes, source: str) -> tuple[str, tuple[str, ...]]:
