@@ -281,25 +281,37 @@ def generate(
         list[str], typer.Option("--task", metavar="TASK", help="task id; repeat for several")
     ],
     roster: Annotated[
-        Path, typer.Option("--roster", metavar="CSV", help="CSV with id,name[,variant]")
+        Path, typer.Option("--roster", metavar="CSV", help="CSV with id,name[,variant][,email]")
     ],
-    out: Annotated[Path, typer.Option("--out", metavar="DIR", help="folder to write into")],
+    out: Annotated[
+        Path, typer.Option("--out", metavar="DIR", help="class folder to write into (or add to)")
+    ],
     seed: Annotated[
         int, typer.Option("--seed", metavar="N", help="seed of the variant assignment")
     ] = 0,
+    force: Annotated[
+        bool,
+        typer.Option(
+            "--force", help="allow changing variants or the seed already handed out", **FLAG
+        ),
+    ] = False,
 ) -> None:
-    """Write sheets, answer templates, the answer key and manifest.json for a roster.
+    """Write sheets, answer templates, the answer key and manifest.json; add tasks to a class.
 
     Keys not in the cache yet are built first, on every core.
     """
+    from dynagrade.algebra import SolveError
     from dynagrade.generate import generate as run
 
     try:
         _prebuild(task, roster, seed)
-        manifest = run(task, roster, out, seed=seed)
-    except ValueError as exc:
+        manifest = run(task, roster, out, seed=seed, force=force)
+    except (ValueError, SolveError) as exc:
         raise _fail(str(exc)) from exc
-    typer.echo(f"{len(manifest.students)} sheets, {len(manifest.keys)} distinct variants -> {out}")
+    typer.echo(
+        f"tasks {', '.join(manifest.tasks)}: {len(manifest.students)} sheets, "
+        f"{len(manifest.keys)} distinct variants -> {out}"
+    )
     typer.echo(f"manifest: {out / 'manifest.json'}; answer key: {out / 'key.html'}")
 
 
@@ -343,11 +355,17 @@ def grade(
         bool,
         typer.Option("--json", help="print the grade of a file as JSON (not for a folder)", **FLAG),
     ] = False,
+    excel: Annotated[
+        bool,
+        typer.Option(
+            "--excel", help="gradebooks for Excel: UTF-8 with BOM, ';', decimal comma", **FLAG
+        ),
+    ] = False,
 ) -> None:
-    """Grade one answer file, or a folder of them into a gradebook."""
+    """Grade one answer file, or a folder of them (any layout) into gradebooks and a report."""
     import json
 
-    from dynagrade.batch import grade_file, grade_folder
+    from dynagrade.batch import grade_file_tasks, grade_folder
     from dynagrade.manifest import load_manifest
 
     if not path.exists():
@@ -367,23 +385,27 @@ def grade(
     if path.is_dir():
         assert out is not None
         try:
-            result = grade_folder(path, m, out, progress=sys.stderr.isatty())
+            result = grade_folder(path, m, out, progress=sys.stderr.isatty(), excel=excel)
         except ValueError as exc:
             raise _fail(str(exc)) from exc
         counts = ", ".join(f"{k}: {v}" for k, v in sorted(result.counts.items()))
         typer.echo(f"{len(result.rows)} rows ({counts})")
-        typer.echo(f"gradebook: {out / 'gradebook.csv'}; feedback: {out / 'feedback'}; "
-                   f"summary: {out / 'summary.md'}")  # fmt: skip
+        typer.echo(f"gradebook: {out / 'gradebook.csv'} (per task: gradebook-<task>.csv; "
+                   f"Moodle: moodle.csv); feedback: {out / 'feedback'}")  # fmt: skip
+        typer.echo(f"report: {out / 'report.html'}; summary: {out / 'summary.md'}")
         return
-    g = grade_file(path, m)
+    grades = grade_file_tasks(path, m)
     if as_json:
-        typer.echo(json.dumps(g.model_dump(mode="json"), indent=2, ensure_ascii=False))
+        records = [g.model_dump(mode="json") for g in grades]
+        typer.echo(json.dumps(records[0] if len(records) == 1 else records, indent=2,
+                              ensure_ascii=False))  # fmt: skip
     else:
-        typer.echo(f"{g.file}: {g.status}  {g.score:g}/{g.max_score:g}  {g.reason}".rstrip())
-        for v in g.verdicts:
-            hint = f"  [{v.mistake}]" if v.mistake else ""
-            typer.echo(f"  {v.name}: {v.status} - {v.message}{hint}")
-    if g.status == "rejected":
+        for g in grades:
+            typer.echo(f"{g.file}: {g.status}  {g.score:g}/{g.max_score:g}  {g.reason}".rstrip())
+            for v in g.verdicts:
+                hint = f"  [{v.mistake}]" if v.mistake else ""
+                typer.echo(f"  {v.name}: {v.status} - {v.message}{hint}")
+    if any(g.status == "rejected" for g in grades):
         raise typer.Exit(1)
 
 
