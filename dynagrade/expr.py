@@ -31,6 +31,8 @@ LAW_NODES = 1200
 MAX_EXPONENT = 10.0
 MAX_POWER_DEGREE = 100
 """Largest product of nested exponents, ``(x^10)^10``; bounds the size of exact sympy numbers."""
+MAX_MAGNITUDE = 1e100
+"""Largest size of any intermediate value of a constant in an answer (far beyond physics)."""
 
 CONSTANTS: dict[str, float] = {"pi": math.pi, "e": math.e}
 
@@ -109,8 +111,17 @@ class Expr:
             result = np.asarray(self._eval(arrays), dtype=float)
             return np.where(np.isfinite(result), result, np.nan)
 
-    def to_sympy(self, symbols: Mapping[str, sympy.Symbol] | None = None) -> sympy.Expr:
-        """Convert exactly to sympy; variables not in ``symbols`` become plain ``Symbol(name)``."""
+    def to_sympy(
+        self, symbols: Mapping[str, sympy.Symbol] | None = None, *, numeric: bool = False
+    ) -> sympy.Expr:
+        """Convert exactly to sympy; variables not in ``symbols`` become plain ``Symbol(name)``.
+
+        ``numeric``: each constant part (no variables) becomes a sympy Float evaluated within
+        :func:`bounded_value`, so sympy never does exact arithmetic on an untrusted number; raise
+        ExprError when a constant part is over budget.
+        """
+        if numeric:
+            return _folded(self, symbols or {})
         return self._sympy(symbols or {})
 
     def _eval(self, env: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -215,7 +226,9 @@ class Binary(Expr):
         return self.left.variables | self.right.variables
 
     def _eval(self, env: Mapping[str, np.ndarray]) -> np.ndarray:
-        a, b = self.left._eval(env), self.right._eval(env)
+        return self._eval_values(self.left._eval(env), self.right._eval(env))
+
+    def _eval_values(self, a: np.ndarray | float, b: np.ndarray | float) -> np.ndarray:
         if self.op == "+":
             return np.add(a, b)
         if self.op == "-":
@@ -325,12 +338,76 @@ def parse(
     return _Builder(source, frozenset(variables), max_nodes).build(tree.body)
 
 
+def evaluate_constant(text: str) -> float:
+    """Return the value of an untrusted constant expression (``30*sqrt(2)``, ``5/7``) as a float.
+
+    Evaluated node by node in floating point with every intermediate value checked against
+    :data:`MAX_MAGNITUDE` (never by sympy, whose exact arithmetic on ``sin(exp(exp(20)))`` does
+    not finish); raise ExprError (code ``too-large`` or ``undefined``) when the budget is exceeded.
+    """
+    return bounded_value(parse(text, frozenset()))
+
+
+def bounded_value(expr: Expr) -> float:
+    """Evaluate a constant tree in floating point within :data:`MAX_MAGNITUDE`; raise ExprError."""
+    if expr.variables:
+        raise ExprError(f"unknown name {min(expr.variables)!r}: only numbers, pi and e are allowed")
+    with np.errstate(all="ignore"):
+        return _bounded(expr)
+
+
+def _bounded(expr: Expr) -> float:
+    if isinstance(expr, Binary):
+        value = float(expr._eval_values(_bounded(expr.left), _bounded(expr.right)))
+    elif isinstance(expr, Call):
+        value = float(FUNCTIONS[expr.func](np.float64(_bounded(expr.arg))))
+    elif isinstance(expr, Negative):
+        value = -_bounded(expr.operand)
+    else:
+        value = float(expr._eval({}))
+    if math.isnan(value):
+        raise ExprError(f"{expr} is not a real number", code="undefined")
+    if not abs(value) <= MAX_MAGNITUDE:
+        raise ExprError(
+            f"a value in the answer is too large ({expr} exceeds {MAX_MAGNITUDE:g})",
+            code="too-large",
+        )
+    return value
+
+
 def parse_number(text: str) -> sympy.Expr:
     """Parse a constant expression such as ``9.81``, ``1/3`` or ``30*sqrt(2)`` to an exact number."""
     value = parse(text, frozenset()).to_sympy()
     if not (value.is_extended_real and value.is_finite):
         raise ExprError(f"{text!r} is not a finite real number")
     return value
+
+
+def _folded(expr: Expr, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
+    """Convert to sympy with every constant subtree evaluated in bounded floating point."""
+    if not expr.variables:
+        value = bounded_value(expr)
+        if value.is_integer() and abs(value) < 1e15:
+            return sympy.Integer(int(value))
+        return sympy.Float(value)
+    if isinstance(expr, Name):
+        return expr._sympy(symbols)
+    if isinstance(expr, Negative):
+        return -_folded(expr.operand, symbols)
+    if isinstance(expr, Call):
+        return _SYMPY_FUNCTIONS[expr.func](_folded(expr.arg, symbols))
+    if isinstance(expr, Binary):
+        a, b = _folded(expr.left, symbols), _folded(expr.right, symbols)
+        if expr.op == "+":
+            return a + b
+        if expr.op == "-":
+            return a - b
+        if expr.op == "*":
+            return a * b
+        if expr.op == "/":
+            return a / b
+        return a**b
+    raise TypeError(f"unknown node {expr!r}")
 
 
 def _check_parentheses(source: str) -> None:
@@ -414,9 +491,9 @@ class _Builder:
         right, right_degree = self._build(node.right, depth + 1)
         if op != "^":
             return Binary(op, left, right), max(left_degree, right_degree)
+        if left == Name("e") and right.variables:
+            return Call("exp", right), right_degree  # e^(-b*t) is exp(-b*t)
         if right.variables:
-            if left == Name("e"):
-                raise ExprError("write exp(...) for a power of e: an exponent must be a number")
             raise ExprError("an exponent must be a number, not contain a variable")
         # The exponent subtree has already passed these checks, so evaluating it is cheap.
         exponent = float(right.evaluate({}))

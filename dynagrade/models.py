@@ -76,6 +76,8 @@ class ExpressionAnswer(Record):
     domain: tuple[float, float]
     parameters: dict[str, tuple[float, float]] = {}
     """Symbols the law may also contain (m, P, x0 ...) with their physical sampling ranges."""
+    mistakes: dict[str, str] = Field(default_factory=dict)
+    """Named wrong expressions (a mistake model re-solved) a wrong submission is matched against."""
     tolerance: Tolerance = Tolerance()
     weight: float = Field(default=1.0, gt=0.0)
 

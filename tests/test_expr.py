@@ -66,7 +66,6 @@ REFUSED = [
     ("2**(3**5)", "exponent too large"),
     ("((((9^10)^10)^10)^10)", "nested too deeply"),
     ("x**x", "exponent must be a number"),
-    ("e^x", "exp("),
     ("lambda: 1", "not allowed"),
     ("lambda", "cannot read"),
     ("().__class__", "attribute access"),

@@ -103,7 +103,7 @@ REJECTED = [
     (b"id: 1\ntask: 8.1\nvariant: [1]\nanswers: {}\n", "'variant' must be text or a number"),
     (b"id: ''\ntask: 8.1\nvariant: 1\nanswers: {}\n", "'id' is empty"),
     (b"id: 1\ntask: 8.1\nvariant: 1\nanswers: {tau: [1, 2]}\n", "answers.tau must be"),
-    (b"id: 1\ntask: 8.1\nvariant: 1\nanswers: {tau: !!bool yes}\n", "answers.tau must be"),
+    (b"id: 1\ntask: 8.1\nvariant: 1\nanswers: {tau: !!set {a, b}}\n", "answers.tau must be"),
     (b"id: 1\ntask: 8.1\nvariant: 1\nanswers: {tau: 2 s\n", "not valid YAML"),
     (b"id: !!python/object/apply:os.system ['ls']\n", "not valid YAML"),
     (b"a: " + b"[" * 5000 + b"]" * 5000, "nested too deeply"),
@@ -161,7 +161,7 @@ def test_all_correct() -> None:
 
 
 def test_partial_credit_missing_and_unknown() -> None:
-    grade = _grade(tau="2.50 s", alpha="", y="0.58x", extra="1", other="2")
+    grade = _grade(tau="2.50 s", alpha="", y="0.58x +", extra="1", other="2")
     statuses = {v.name: (v.status, v.note) for v in grade.verdicts}
     assert statuses == {
         "tau": ("correct", "correct"),

@@ -167,7 +167,7 @@ EXPRESSIONS = [
     (PATH, "sqrt(x - 1)", "wrong", "undefined"),
     (PATH, "1/(x - 2.5390625)", "wrong", "undefined"),  # a pole on sample 32
     (PATH, "0.58*t", "invalid", "unparsable"),
-    (PATH, "0.58x", "invalid", "unparsable"),
+    (PATH, "0.58x +", "invalid", "unparsable"),
     (PATH, "__import__('os').system('ls')", "invalid", "unparsable"),
     (PATH, "x" * 600, "invalid", "too-long"),
     (PATH, "9**9**9**9", "invalid", "unparsable"),

@@ -17,8 +17,14 @@ from functools import partial
 
 import numpy as np
 
-from dynagrade.expr import LAW_LENGTH, LAW_NODES, ExprError, parse
-from dynagrade.grading.quantity import AnswerInvalid, parse_multiple, parse_quantity
+from dynagrade.expr import LAW_LENGTH, LAW_NODES, ExprError, Negative, parse
+from dynagrade.grading.notation import expression_text, quantity_text
+from dynagrade.grading.quantity import (
+    AnswerInvalid,
+    CyclicFrequencyGiven,
+    parse_multiple,
+    parse_quantity,
+)
 from dynagrade.models import (
     ExpressionAnswer,
     QuantityAnswer,
@@ -87,10 +93,24 @@ def describe_tolerance(tol: Tolerance, unit: str, ref: float) -> str:
 
 def measure_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) -> float:
     """Return a submitted quantity in ``answer.unit``; raise AnswerInvalid."""
+    return read_quantity(answer, raw, policy)[0]
+
+
+def read_quantity(
+    answer: QuantityAnswer, raw: object, policy: UnitPolicy
+) -> tuple[float, tuple[str, ...]]:
+    """Return a submitted quantity in ``answer.unit`` and notes on its notation; AnswerInvalid.
+
+    Raise :class:`~dynagrade.grading.quantity.CyclicFrequencyGiven` for Hz where 1/s is asked.
+    """
+    value = _scalar(raw)
+    notes: tuple[str, ...] = ()
+    if isinstance(value, str):
+        value, notes = quantity_text(value)
     if answer.unit in SYMBOLIC_BASES:
-        return parse_multiple(_scalar(raw), answer.unit, policy=policy)
-    shown = parse_quantity(_scalar(raw), expected_unit=answer.display_unit, policy=policy)
-    return _convert(shown, answer.display_unit, answer.unit)
+        return parse_multiple(value, answer.unit, policy=policy), notes
+    shown = parse_quantity(value, expected_unit=answer.display_unit, policy=policy)
+    return _convert(shown, answer.display_unit, answer.unit), notes
 
 
 def compare_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) -> Verdict:
@@ -101,20 +121,73 @@ def compare_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) ->
     if _is_blank(raw):
         return reply("missing", "missing", "no answer given")
     try:
-        value = measure_quantity(answer, raw, policy)
+        value, notes = read_quantity(answer, raw, policy)
+    except CyclicFrequencyGiven as given:
+        matches = within_tolerance(2 * math.pi * given.cycles, answer.value, answer.tolerance)
+        hint = MISTAKE_HINTS["cyclic-frequency"] if matches else str(given)
+        message = f"{str(raw).strip()[:RECEIVED_LENGTH]} is not the circular frequency; {hint}"
+        return reply("wrong", "wrong-value", message).model_copy(
+            update={"mistake": "cyclic-frequency"}
+        )
     except AnswerInvalid as error:
         return reply("invalid", error.code, error.message)
     if within_tolerance(value, answer.value, answer.tolerance):
-        return reply("correct", "correct", "correct")
+        return reply("correct", "correct", _with_notes("correct", notes))
     shown_unit = _shown_unit(answer)
     shown = _convert(value, answer.unit, shown_unit)
     reference = _convert(answer.value, answer.unit, shown_unit)
     bound = describe_tolerance(answer.tolerance, shown_unit, reference)
-    message = f"{shown:.4g} {shown_unit} is outside {bound}".replace("  ", " ")
-    return reply("wrong", "wrong-value", message)
+    written = as_written(str(raw), shown, shown_unit)
+    message = f"{written} is outside {bound}".replace("  ", " ")
+    return reply("wrong", "wrong-value", _with_notes(message, notes))
+
+
+MISTAKE_HINTS = {
+    "cyclic-frequency": (
+        "your value is the cyclic frequency ν = k/2π (in Hz, cycles per second) — the circular "
+        "frequency k is asked, in 1/s (rad/s)"
+    ),
+}
+"""Hints of the mistakes the comparison itself recognises (the rest are in grade.py)."""
+
+
+def as_written(text: str, value: float, unit: str) -> str:
+    """Show a submission with the digits the student wrote, and its value in ``unit`` if the
+    student wrote another unit or an expression (never rounded to look right)."""
+    written = " ".join(text.split())[:RECEIVED_LENGTH]
+    match = _LEADING_NUMBER.fullmatch(written)
+    if match is not None:
+        number = float(match["number"].replace(",", "."))
+        if number == value and match["unit"].strip() in ("", unit):
+            return written if match["unit"].strip() else f"{written} {unit}".strip()
+    return f"{written} (= {value:.12g} {unit})".replace(" )", ")")
+
+
+_LEADING_NUMBER = re.compile(
+    r"(?P<number>[+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d+)?)(?P<unit>.*)"
+)
+
+
+def _with_notes(message: str, notes: tuple[str, ...]) -> str:
+    return "; ".join((message, *notes))
 
 
 # --------------------------------------------------------------------------- expressions
+
+START_SHARE = 0.1
+"""At a path's start point (x at the domain's start) the path must be this much closer than
+elsewhere: ``|s - r| <= max(abs, START_SHARE * rel * max(max |r|, span))``.  Rounded coefficients
+never move the start point; a constant offset (``+ 0.03``) does."""
+
+EXPRESSION_HINTS = {
+    "y-upward": (
+        "your path matches y measured upward — the sheet's y axis points down from B: check the "
+        "sign of the gravity term"
+    ),
+    "sign-error": "your expression matches the reference with the opposite sign — check the sense "
+    "you took as positive",
+}
+"""Hints of the mistakes found by transforming the reference itself."""
 
 
 def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
@@ -122,7 +195,9 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
 
     Each of :data:`SAMPLES` points must satisfy ``|s - r| <= max(rel * |r|, floor)`` with the
     floor ``max(abs, rel * max |r|)``; in effect the largest error is compared with ``rel`` times
-    the function's largest size.  ``tolerance.sigfigs`` does not apply to expressions.
+    the function's largest size.  At the domain's start the bound is tighter (:data:`START_SHARE`).
+    ``tolerance.sigfigs`` does not apply to expressions.  A wrong expression is matched against
+    the key's mistakes and the reference with the opposite sign (y measured upward on a path).
     """
     variable = answer.variable
     names = {variable, *answer.parameters}
@@ -134,37 +209,89 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     if _is_blank(raw):
         return reply("missing", "missing", "no answer given")
     try:
-        text = _strip_lhs(str(_scalar(raw)), variable, answer.name)
-        student = parse(text, names, **limits)
+        text, notes = expression_text(str(_scalar(raw)))
+        student = parse(_strip_lhs(text, variable, answer.name), names, **limits)
     except AnswerInvalid as error:
         return reply("invalid", error.code, error.message)
     except ExprError as error:
         return reply("invalid", error.code, str(error))
-    points = sample_points(answer.domain)
+    low = answer.domain[0]
+    points = np.concatenate(([low], sample_points(answer.domain)))
     env = {variable: points, **sample_parameters(answer.parameters, len(points))}
     # A constant (y = 3) evaluates to a scalar: spread it over the samples.
     ref_values = np.broadcast_to(reference.evaluate(env), points.shape)
     if not np.all(np.isfinite(ref_values)):
         raise ValueError(f"reference of {answer.name!r} is not finite on {answer.domain}")
     values = np.broadcast_to(student.evaluate(env), points.shape)
-    undefined = ~np.isfinite(values)
+    undefined = ~np.isfinite(values[1:])
     if undefined.any():
-        where = format_sig(float(points[np.argmax(undefined)]), 3)
+        where = format_sig(float(points[1:][np.argmax(undefined)]), 3)
         message = f"your expression is undefined at {variable} = {where} {_variable_unit(answer)}, inside the domain"
-        return reply("wrong", "undefined", message)
-    # The floor scales with the function's size, so a sample near a zero of it does not fail.
+        return reply("wrong", "undefined", _with_notes(message, notes))
     tol = answer.tolerance
-    floor = max(tol.abs, tol.rel * float(np.max(np.abs(ref_values))))
-    bound = np.maximum(tol.rel * np.abs(ref_values), floor) * (1.0 + BOUNDARY_SLACK)
-    off = np.abs(values - ref_values) > bound
+    scale = float(np.max(np.abs(ref_values)))
+    is_path = variable == "x" and not answer.parameters
+    span = answer.domain[1] - answer.domain[0]
+    start = max(tol.abs, START_SHARE * tol.rel * max(scale, span)) if is_path else None
+    off = _off(values, ref_values, tol, scale, start)
     if not off.any():
-        return reply("correct", "correct", "correct")
+        return reply("correct", "correct", _with_notes("correct", notes))
+    if not off[1:].any():
+        start = format_sig(low, 3)
+        what = (
+            "a path must pass through its start point"
+            if variable == "x"
+            else ("check the initial value")
+        )
+        message = (
+            f"at {variable} = {start} {_variable_unit(answer)} your expression gives "
+            f"{values[0]:.4g} {answer.unit}: {what}"
+        )
+        return reply("wrong", "start-point", _with_notes(message, notes))
     where = format_sig(float(points[np.argmax(off)]), 3)
     message = (
         f"your expression differs from the reference by more than {tol.rel * 100:g} % "
         f"at {variable} = {where} {_variable_unit(answer)}"
     )
-    return reply("wrong", "wrong-value", message)
+    wrong = reply("wrong", "wrong-value", _with_notes(message, notes))
+    flipped = "y-upward" if variable == "x" else "sign-error"
+    candidates = [*answer.mistakes.items(), (flipped, None)]
+    for mistake, expr in candidates:
+        try:
+            model = Negative(reference) if expr is None else parse(expr, names, **limits)
+        except ExprError:
+            continue  # a mistake model that cannot be read is not offered
+        model_values = np.broadcast_to(model.evaluate(env), points.shape)
+        if (
+            np.all(np.isfinite(model_values))
+            and not _off(values, model_values, tol, scale, start).any()
+        ):
+            hint = EXPRESSION_HINTS.get(mistake) or _law_hint(mistake)
+            return wrong.model_copy(
+                update={"mistake": mistake, "message": f"{wrong.message}; {hint}"}
+            )
+    return wrong
+
+
+def _off(
+    values: np.ndarray, ref_values: np.ndarray, tol: Tolerance, scale: float, start: float | None
+) -> np.ndarray:
+    """Return where ``values`` miss ``ref_values`` (index 0 is the domain's start).
+
+    ``start``: the tight absolute bound at the start of a path, or None to treat index 0 like
+    every other sample.
+    """
+    floor = max(tol.abs, tol.rel * scale)
+    bound = np.maximum(tol.rel * np.abs(ref_values), floor) * (1.0 + BOUNDARY_SLACK)
+    if start is not None:
+        bound[0] = start * (1.0 + BOUNDARY_SLACK)
+    return np.abs(values - ref_values) > bound
+
+
+def _law_hint(mistake: str) -> str:
+    from dynagrade.grading.grade import MISTAKE_MESSAGES
+
+    return MISTAKE_MESSAGES.get(mistake, f"your expression matches the mistake '{mistake}'")
 
 
 def sample_parameters(
@@ -192,10 +319,11 @@ def _variable_unit(answer: ExpressionAnswer) -> str:
 
 
 def _strip_lhs(text: str, variable: str, name: str) -> str:
-    """Drop a leading ``y =``, ``y(x) =`` or ``<name> =``."""
-    heads = "|".join(re.escape(head) for head in sorted({"y", name}))
-    pattern = rf"\s*(?:{heads})\s*(?:\(\s*{re.escape(variable)}\s*\))?\s*=(?!=)"
-    match = re.match(pattern, text)
+    """Drop a leading ``<any name>(<variable>) =`` (``x1(t) =``), or ``y =``/``<name> =``."""
+    heads = "|".join(re.escape(head) for head in sorted({"y", name, name.removesuffix("_t")}))
+    call = rf"\s*[A-Za-z_]\w*\s*\(\s*{re.escape(variable)}\s*\)\s*=(?!=)"
+    bare = rf"\s*(?:{heads})\s*=(?!=)"
+    match = re.match(call, text) or re.match(bare, text)
     return text[match.end() :] if match else text
 
 

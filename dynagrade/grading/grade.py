@@ -1,29 +1,9 @@
-"""Read one submission file and grade it against one answer key.
-
-A submission file is untrusted YAML::
-
-    id: "2023-017"
-    task: "8.1"
-    variant: 17
-    answers:
-      tau: 2.50 s
-      alpha: 30 deg
-      y: 0.58*x + 0.1*x^2
-
-It is size-checked before decoding, decoded as UTF-8 (a BOM is dropped) or else cp1251, scanned
-for YAML anchors and aliases (the billion-laughs bomb) and only then loaded by a ``SafeLoader``
-that resolves no implicit types but null: every answer stays the text the student typed, so YAML
-1.1 cannot turn ``variant: 017`` into 15, ``1:30`` into 90 or ``yes`` into True.
-"""
+"""Grade one submission against one answer key; reading the file is :mod:`.read`."""
 
 from __future__ import annotations
 
-import codecs
 import math
-import re
 from collections.abc import Sequence
-
-import yaml
 
 from dynagrade.grading.compare import (
     SYMBOLIC_BASES,
@@ -34,6 +14,12 @@ from dynagrade.grading.compare import (
 )
 from dynagrade.grading.equations import compare_equations
 from dynagrade.grading.quantity import AnswerInvalid
+from dynagrade.grading.read import (
+    MAX_SUBMISSION_BYTES,
+    SubmissionRejected,
+    read_submission,
+    read_submission_with_notes,
+)
 from dynagrade.models import (
     AnswerKey,
     EquationsAnswer,
@@ -46,9 +32,14 @@ from dynagrade.models import (
 )
 from dynagrade.units import ureg
 
-MAX_SUBMISSION_BYTES = 64 * 1024
-MAX_YAML_DEPTH = 10
-SUBMISSION_KEYS = ("id", "task", "variant", "answers")
+__all__ = [
+    "MAX_SUBMISSION_BYTES",
+    "SubmissionRejected",
+    "grade_submission",
+    "read_submission",
+    "read_submission_with_notes",
+]
+
 DEFAULT_POLICY = UnitPolicy()  # frozen, so one shared default is safe
 
 MISTAKE_MESSAGES = {
@@ -65,168 +56,53 @@ MISTAKE_MESSAGES = {
         "your value matches the result without the rotational inertia — include J·ε of the bodies"
     ),
     "cm-as-m": "your value is off by a factor of 100 — check the conversion between cm and m",
+    "factor-1000": (
+        "your value is off by a factor of 1000 — check the prefixes: kN and N, km and m, kg and g"
+    ),
+    "sign-error": (
+        "your value has the right size but the opposite sign — check the sense you took as "
+        "positive and the signs of the forces and moments"
+    ),
+    "cyclic-frequency": (
+        "your value matches the cyclic frequency ν = k/2π — the circular frequency k is asked, "
+        "in 1/s (rad/s)"
+    ),
+    "book-mean-acceleration": (
+        "your a1 matches the book's shortcut a1 = v1²/(2s), the mean of d(v²)/(2 ds) over the "
+        "path; for this mechanism the coefficients of the kinetic energy change with the "
+        "position, so find a1 at s itself: differentiate the energy theorem with respect to time "
+        "(or use the equation of motion) at s"
+    ),
+    "initial-velocity-forgotten": (
+        "your law matches the one with a zero initial velocity — check the initial conditions: "
+        "the table gives q'(0)"
+    ),
+    "initial-position-forgotten": (
+        "your law matches the one with a zero initial coordinate — check the initial conditions: "
+        "the table gives q(0)"
+    ),
+    "friction-sense": (
+        "your law matches friction taken in the other sense — friction opposes the sliding "
+        "that starts the motion"
+    ),
     "premature-rounding": (
         "your value matches rounding an intermediate result too early — "
         "keep at least four significant figures until the end"
     ),
 }
-"""What to tell a student whose value matches a named mistake model."""
+"""What to tell a student whose value matches a named mistake model (what to check, not the
+answer)."""
 
-_SLIPS = (("cm-as-m", 100.0), ("cm-as-m", 0.01))
-
-
-_Base: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml is ~10x faster where built
-
-
-class _TextLoader(_Base):  # type: ignore[misc, valid-type]
-    """Safe YAML loading in which plain scalars stay text (only ``~``/empty/null become None)."""
-
-
-_TextLoader.yaml_implicit_resolvers = {
-    first: [(tag, regex) for tag, regex in resolvers if tag == "tag:yaml.org,2002:null"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-
-
-class SubmissionRejected(ValueError):
-    """A submission file cannot be graded; the message names the file and the field."""
-
-
-# --------------------------------------------------------------------------- reading
-
-
-def read_submission(data: bytes, *, source: str) -> Submission:
-    """Parse an untrusted submission file; raise SubmissionRejected with the reason."""
-    submission, _ = read_submission_with_notes(data, source=source)
-    return submission
-
-
-def read_submission_with_notes(data: bytes, *, source: str) -> tuple[Submission, tuple[str, ...]]:
-    """Parse a submission file; also return notes on how it was read (e.g. its encoding)."""
-    text, notes = _decode(data, source)
-    document = _load_yaml(text, source)
-    if not isinstance(document, dict):
-        kind = "empty" if document is None else f"a {type(document).__name__}"
-        raise SubmissionRejected(f"{source}: the file must be a mapping of {_keys()}, not {kind}")
-    for key in document:
-        if key not in SUBMISSION_KEYS:
-            raise SubmissionRejected(f"{source}: unknown key {str(key)!r} (expected {_keys()})")
-    for key in SUBMISSION_KEYS:
-        if key not in document:
-            raise SubmissionRejected(f"{source}: missing key {key!r}")
-    answers = document["answers"]
-    if answers is None:
-        answers = {}
-    if not isinstance(answers, dict):
-        raise SubmissionRejected(f"{source}: 'answers' must be a mapping of name: value")
-    submission = Submission(
-        id=_text_field(document["id"], "id", source),
-        task=_text_field(document["task"], "task", source),
-        variant=_text_field(document["variant"], "variant", source),
-        answers={
-            _answer_name(name, source): _answer_value(v, name, source)
-            for name, v in answers.items()
-        },
-    )
-    return submission, notes
-
-
-def _decode(data: bytes, source: str) -> tuple[str, tuple[str, ...]]:
-    if not isinstance(data, bytes):
-        raise TypeError("read_submission takes the file's bytes")
-    if len(data) > MAX_SUBMISSION_BYTES:
-        raise SubmissionRejected(
-            f"{source}: file too large ({len(data)} bytes > {MAX_SUBMISSION_BYTES})"
-        )
-    if b"\x00" in data:
-        raise SubmissionRejected(f"{source}: binary file (it contains NUL bytes), not YAML text")
-    data = data.removeprefix(codecs.BOM_UTF8)
-    try:
-        return data.decode("utf-8"), ()
-    except UnicodeDecodeError:
-        pass
-    try:
-        return data.decode("cp1251"), ("decoded as cp1251, not UTF-8",)
-    except UnicodeDecodeError as error:
-        raise SubmissionRejected(f"{source}: not UTF-8 or cp1251 text") from error
-
-
-def _load_yaml(text: str, source: str) -> object:
-    loader = _TextLoader(text)
-    try:
-        node = loader.get_single_node()
-        if node is None:
-            return None
-        _check_tree(node, source)
-        return loader.construct_document(node)  # a SafeLoader: no arbitrary objects
-    except yaml.YAMLError as error:
-        where = getattr(error, "problem_mark", None)
-        line = f" at line {where.line + 1}" if where is not None else ""
-        problem = getattr(error, "problem", None) or "syntax error"
-        if "nesting depth" in problem:  # libyaml's own guard fired before ours
-            raise SubmissionRejected(f"{source}: YAML nested too deeply") from error
-        raise SubmissionRejected(f"{source}: not valid YAML{line}: {problem}") from error
-    finally:
-        loader.dispose()
-
-
-_SURROGATE = re.compile("[\ud800-\udfff]")
-
-
-def _check_tree(root: yaml.Node, source: str) -> None:
-    """Refuse aliases (a node reached twice: the billion-laughs bomb) and deep nesting."""
-    seen: set[int] = set()
-    stack: list[tuple[yaml.Node, int]] = [(root, 1)]
-    while stack:
-        node, depth = stack.pop()
-        if id(node) in seen:
-            raise SubmissionRejected(
-                f"{source}: YAML anchors and aliases (& and *) are not allowed"
-            )
-        seen.add(id(node))
-        if isinstance(node, yaml.MappingNode):
-            children = [n for pair in node.value for n in pair]
-        elif isinstance(node, yaml.SequenceNode):
-            children = list(node.value)
-        else:
-            if _SURROGATE.search(node.value):
-                raise SubmissionRejected(
-                    f"{source}: the text holds an invalid character (a lone surrogate)"
-                )
-            continue
-        if depth > MAX_YAML_DEPTH:
-            raise SubmissionRejected(f"{source}: YAML nested too deeply")
-        stack.extend((child, depth + 1) for child in children)
-
-
-def _keys() -> str:
-    return ", ".join(SUBMISSION_KEYS)
-
-
-def _text_field(value: object, field: str, source: str) -> str:
-    # Explicit tags (!!int 17) may still build numbers: they are fine as text too.
-    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
-        raise SubmissionRejected(f"{source}: {field!r} must be text or a number")
-    text = str(value).strip()
-    if not text:
-        raise SubmissionRejected(f"{source}: {field!r} is empty")
-    if field == "variant" and text.isdigit():
-        text = str(int(text))  # variant 07 is variant 7
-    return text
-
-
-def _answer_name(name: object, source: str) -> str:
-    if not isinstance(name, str):
-        raise SubmissionRejected(f"{source}: answer name {name!r} must be text")
-    return name
-
-
-def _answer_value(value: object, name: object, source: str) -> str:
-    if value is None:
-        return ""  # blank: graded as missing
-    if isinstance(value, bool) or not isinstance(value, (str, int, float)):
-        raise SubmissionRejected(f"{source}: answers.{name} must be a number or text")
-    return value if isinstance(value, str) else repr(value)
+_SLIPS = (
+    ("sign-error", -1.0),
+    ("cm-as-m", 100.0),
+    ("cm-as-m", 0.01),
+    ("factor-1000", 1000.0),
+    ("factor-1000", 0.001),
+)
+"""Slips found by scaling the reference (not values: the factor a slip multiplies by)."""
+_ANGULAR_SLIPS = (("cyclic-frequency", 1 / (2 * math.pi)),)
+"""Slips of an angular frequency or velocity (1/s): ν = k/2π given for k."""
 
 
 # --------------------------------------------------------------------------- grading
@@ -247,9 +123,10 @@ def grade_submission(
             f"{file}: the submission is for task {sub.task} variant {sub.variant}, "
             f"but the key is for task {key.task} variant {key.variant}"
         )
+    lookup, renamed = match_answer_names(sub.answers, key.answers)
     verdicts = []
     for answer_name, answer in key.answers.items():
-        raw = sub.answers.get(answer_name)
+        raw = sub.answers.get(lookup.get(answer_name, answer_name))
         if isinstance(answer, ExpressionAnswer):
             verdicts.append(compare_expression(answer, raw))
             continue
@@ -260,8 +137,11 @@ def grade_submission(
         if verdict.status == "wrong":
             verdict = name_mistake(verdict, answer, raw, key, policy)
         verdicts.append(verdict)
-    unknown = [answer_name for answer_name in sub.answers if answer_name not in key.answers]
+    used = set(lookup.values())
+    unknown = [n for n in sub.answers if n not in key.answers and n not in used]
     reasons = ["graded", *notes]
+    if renamed:
+        reasons.append("answer names matched ignoring case: " + ", ".join(renamed))
     if unknown:
         reasons.append("ignored unknown answers: " + ", ".join(unknown))
     return Grade(
@@ -276,6 +156,35 @@ def grade_submission(
         max_score=sum(verdict.weight for verdict in verdicts),
         verdicts=tuple(verdicts),
     )
+
+
+def match_answer_names(
+    submitted: dict[str, str], expected: dict[str, object]
+) -> tuple[dict[str, str], list[str]]:
+    """Map key answer names to the submitted names that differ only in case, where unambiguous.
+
+    Return ``(key name -> submitted name, notes "V_C → v_C")``.  A name is matched only when no
+    submitted name equals it exactly, exactly one submitted name folds to it, and no other key
+    name folds the same way (``T`` and ``t`` in one key are never guessed).
+    """
+    folded_keys: dict[str, list[str]] = {}
+    for name in expected:
+        folded_keys.setdefault(name.casefold(), []).append(name)
+    folded_subs: dict[str, list[str]] = {}
+    for name in submitted:
+        if name not in expected:
+            folded_subs.setdefault(name.strip().casefold(), []).append(name)
+    lookup: dict[str, str] = {}
+    notes = []
+    for name in expected:
+        if name in submitted:
+            continue
+        fold = name.casefold()
+        candidates = folded_subs.get(fold, [])
+        if len(candidates) == 1 and len(folded_keys[fold]) == 1:
+            lookup[name] = candidates[0]
+            notes.append(f"{candidates[0]} → {name}")
+    return lookup, notes
 
 
 def name_mistake(
@@ -299,19 +208,26 @@ def _matching_mistake(value: float, answer: QuantityAnswer, key: AnswerKey) -> s
             value, produced[answer.name], answer.tolerance
         ):
             return mistake
-    if answer.value == 0 or answer.unit in SYMBOLIC_BASES:
+    if answer.value == 0:
         return None
+    if answer.unit in SYMBOLIC_BASES:
+        return "sign-error" if within_tolerance(-value, answer.value, answer.tolerance) else None
     unit = ureg.parse_units(answer.unit)
     if unit.dimensionless:
         is_angle = ureg.get_root_units(unit)[1] == ureg.radian
         if not is_angle:
-            return None
+            return (
+                "sign-error" if within_tolerance(-value, answer.value, answer.tolerance) else None
+            )
         slips: tuple[tuple[str, float], ...] = (
+            ("sign-error", -1.0),
             ("degrees-as-radians", 180 / math.pi),
             ("degrees-as-radians", math.pi / 180),
         )
     else:
         slips = _SLIPS
+        if str(unit.dimensionality) == "1 / [time]":
+            slips = (*slips, *_ANGULAR_SLIPS)
     for mistake, factor in slips:
         if within_tolerance(value, answer.value * factor, answer.tolerance):
             return mistake

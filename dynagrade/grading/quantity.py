@@ -13,7 +13,8 @@ from functools import lru_cache
 
 import pint
 
-from dynagrade.expr import ExprError, parse_number
+from dynagrade.expr import ExprError, evaluate_constant
+from dynagrade.grading.notation import implicit_products
 from dynagrade.models import UnitPolicy
 from dynagrade.units import ureg
 
@@ -24,7 +25,8 @@ MAX_UNIT_LENGTH = 30
 _NUMBER = r"[+-]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d{1,3})?"
 _VALUE_UNIT = re.compile(rf"(?P<number>{_NUMBER})\s*(?P<unit>.*)")
 _UNIT_CHARS = re.compile(r"(?:1/)?[A-Za-z°µ][A-Za-z0-9°µ²³*/^·() -]*")  # "1/s" too
-_MULTIPLE = re.compile(rf"(?P<number>{_NUMBER})?\s*\*?\s*(?P<base>[^\d\s*+-].*)?")
+_DECIMAL_COMMA = re.compile(r"(?<=\d),(?=\d)")
+_STACKED_POWER = re.compile(r"(?:\^|\*\*)\s*\(?\s*[+-]?[\d.]*\s*\)?\s*(?:\^|\*\*)")
 
 _DIMENSION_NAMES = {
     "[time]": "a time",
@@ -61,6 +63,12 @@ def parse_quantity(text: str | float, *, expected_unit: str, policy: UnitPolicy)
     if not unit_text:
         return _bare(value, _needs_unit(expected), expected_unit, policy)
     unit = _student_units(unit_text)
+    if _is_energy_for_moment(unit, expected):
+        raise AnswerInvalid(
+            "wrong-dimension",
+            f"{unit_text!r} is a unit of energy (work); a moment of force is measured in "
+            f"N·m (e.g. in {expected_unit}), even though both are kg·m²/s²",
+        )
     factor = _factor(unit, expected)
     if factor is None:
         example = f" (e.g. in {expected_unit})" if _needs_unit(expected) else ""
@@ -68,7 +76,38 @@ def parse_quantity(text: str | float, *, expected_unit: str, policy: UnitPolicy)
             "wrong-dimension",
             f"the answer should be {_kind(expected)}{example}, but {unit_text!r} is {_kind(unit)}",
         )
+    if _is_cyclic_for_angular(unit, expected):
+        raise CyclicFrequencyGiven(_finite(value * factor), unit_text)
     return _finite(value * factor)
+
+
+class CyclicFrequencyGiven(AnswerInvalid):
+    """A value in Hz was given where an angular (circular) frequency in 1/s is asked.
+
+    ``cycles`` is the number the student meant as ν, in cycles per ``expected_unit``'s second.
+    """
+
+    def __init__(self, cycles: float, unit_text: str) -> None:
+        super().__init__(
+            "cyclic-frequency",
+            f"{unit_text!r} measures a cyclic frequency ν (cycles per second), but the circular "
+            "frequency k (or an angular velocity ω) is asked, in 1/s (rad/s): k = 2πν",
+        )
+        self.cycles = cycles
+
+
+def _is_energy_for_moment(unit: pint.Unit, expected: pint.Unit) -> bool:
+    """Tell whether a unit of energy (J) is given where a moment (N·m) is asked."""
+    return "joule" in str(unit) and "newton" in str(expected) and "joule" not in str(expected)
+
+
+def _is_cyclic_for_angular(unit: pint.Unit, expected: pint.Unit) -> bool:
+    """Tell whether Hz is given where an angular frequency (1/s, rad/s) is asked."""
+    return (
+        "hertz" in str(unit)
+        and "hertz" not in str(expected)
+        and str(expected.dimensionality) == "1 / [time]"
+    )
 
 
 @lru_cache(maxsize=1024)
@@ -87,7 +126,10 @@ def _factor(unit: pint.Unit, expected: pint.Unit) -> float | None:
 
 
 def parse_multiple(text: str | float, base: str, *, policy: UnitPolicy | None = None) -> float:
-    """Return the factor of an answer written as a multiple of ``base``: ``0.93 G`` -> 0.93."""
+    """Return the factor of an answer written as a multiple of ``base``: ``0.93 G`` -> 0.93.
+
+    The factor may be a constant expression: ``5/7 G``, ``8/7*G``, ``sqrt(2)/2 G``, ``-G``.
+    """
     if isinstance(text, bool) or not isinstance(text, (str, int, float)):
         raise AnswerInvalid(
             "unparsable", f"write the answer as a multiple of {base}, e.g. 0.5 {base}"
@@ -95,23 +137,21 @@ def parse_multiple(text: str | float, base: str, *, policy: UnitPolicy | None = 
     if isinstance(text, (int, float)):
         return _bare(float(text), True, base, policy or UnitPolicy())
     cleaned = _clean(text)
-    match = _MULTIPLE.fullmatch(cleaned)
-    if match is None or (match["number"] is None and match["base"] is None):
-        sign, rest = (-1.0, cleaned[1:].strip()) if cleaned.startswith("-") else (1.0, cleaned)
-        if rest == base:
-            return sign
-        raise AnswerInvalid(
-            "unparsable", f"write the answer as a multiple of {base}, e.g. 0.5 {base}"
-        )
-    value = 1.0 if match["number"] is None else _to_float(match["number"])
-    if match["base"] is None:
-        return _bare(value, True, base, policy or UnitPolicy())
-    if match["base"].strip() != base:
+    head = cleaned[: -len(base)] if cleaned.endswith(base) else None
+    if head is not None and not re.search(r"[A-Za-z_]$", head):
+        factor = head.strip()
+        factor = factor[:-1].strip() if factor.endswith("*") else factor
+        if factor in ("", "+"):
+            return 1.0
+        if factor == "-":
+            return -1.0
+        return _constant(factor)
+    if head is None and re.search(r"[A-Za-z]", cleaned.replace("pi", "").replace("sqrt", "")):
         raise AnswerInvalid(
             "wrong-dimension",
-            f"the answer should be a multiple of {base}, e.g. 0.5 {base}; got {match['base']!r}",
+            f"the answer should be a multiple of {base}, e.g. 0.5 {base}; got {cleaned!r}",
         )
-    return _finite(value)
+    return _bare(_constant(cleaned), True, base, policy or UnitPolicy())
 
 
 # --------------------------------------------------------------------------- helpers
@@ -132,21 +172,41 @@ def _clean(text: str) -> str:
 def _split(text: str) -> tuple[float, str]:
     """Split ``text`` into a value and a (possibly empty) unit text."""
     match = _VALUE_UNIT.fullmatch(text)
-    if match is not None and not match["unit"].startswith(("*", "/", "(", "^")):
+    if match is not None and not match["unit"].startswith(("*", "/", "(", "^", "·")):
         return _to_float(match["number"]), match["unit"].strip()
-    # A constant expression as the number part: "30*sqrt(2) m", "2*pi rad", "1/3".
-    cuts = [i for i, char in enumerate(text) if char == " "] + [len(text)]
+    # A constant expression as the number part: "30*sqrt(2) m", "2*pi rad", "1/3", "9.84*m/s".
+    cuts = [i for i, char in enumerate(text) if char in " *"] + [len(text)]
     if text.endswith("°"):
         cuts.append(len(text) - 1)
+    over_budget: AnswerInvalid | None = None
     for cut in sorted(set(cuts), reverse=True):
-        try:
-            value = parse_number(text[:cut])
-        except ExprError:
+        head = text[:cut].strip()
+        if not head or head.endswith(("*", "/", "^")):
             continue
-        return _finite(float(value)), text[cut:].strip()
+        try:
+            value = _constant(head)
+        except AnswerInvalid as error:
+            if error.code in ("too-large", "undefined") and over_budget is None:
+                over_budget = error
+            continue
+        return value, text[cut:].strip().removeprefix("*").strip()
+    if over_budget is not None:
+        raise over_budget
     raise AnswerInvalid(
         "unparsable", f"cannot read {text!r}: write a number and a unit, e.g. '2.5 s' or '30 deg'"
     )
+
+
+def _constant(text: str) -> float:
+    """Return the value of a constant expression within the evaluation budget; AnswerInvalid."""
+    try:
+        return _finite(evaluate_constant(implicit_products(_DECIMAL_COMMA.sub(".", text))))
+    except ExprError as error:
+        if error.code in ("too-large", "undefined"):
+            raise AnswerInvalid(error.code, f"cannot use {text[:40]!r}: {error}") from error
+        raise AnswerInvalid(
+            "unparsable", f"cannot read the number {text[:40]!r}: {error}"
+        ) from error
 
 
 def _to_float(number: str) -> float:
@@ -173,7 +233,8 @@ def _student_units(unit_text: str) -> pint.Unit:
     """Validate a unit written by a student and hand it to pint."""
     if len(unit_text) > MAX_UNIT_LENGTH or not _UNIT_CHARS.fullmatch(unit_text):
         raise AnswerInvalid("unparsable", f"cannot read the unit {unit_text[:MAX_UNIT_LENGTH]!r}")
-    if re.search(r"\d{3,}", unit_text):
+    if re.search(r"\d{3,}", unit_text) or _STACKED_POWER.search(unit_text):
+        # pint evaluates m^9^9^9 exactly: a power of a power is never a unit anyway.
         raise AnswerInvalid("unparsable", f"cannot read the unit {unit_text!r}")
     normalised = unit_text.replace("²", "^2").replace("³", "^3").replace("·", "*")
     if normalised == "°":
