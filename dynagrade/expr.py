@@ -31,7 +31,7 @@ LAW_NODES = 1200
 MAX_EXPONENT = 10.0
 MAX_POWER_DEGREE = 100
 """Largest product of nested exponents, ``(x^10)^10``; bounds the size of exact sympy numbers."""
-MAX_MAGNITUDE = 1e100
+MAX_MAGNITUDE = 1e300
 """Largest size of any intermediate value of a constant in an answer (far beyond physics)."""
 
 CONSTANTS: dict[str, float] = {"pi": math.pi, "e": math.e}

@@ -133,10 +133,10 @@ CASES = [
     (CART, f'{EQ1}\nl*phi" + x"*cos(phi) = 0', "invalid", "unparsable"),
     (CART, f"{EQ1}\nl*(phi)'' + x''*cos(phi) = 0", "invalid", "unparsable"),
     (CART, f"{EQ1}\nl*phi''2 + x''*cos(phi) = 0", "invalid", "unparsable"),
-    (CART, f"{EQ1}\n2l*phi'' + x''*cos(phi) = 0", "invalid", "unparsable"),
+    (CART, f"{EQ1}\n2l*phi'' + x''*cos(phi) = 0", "wrong", "wrong-value"),  # 2l is 2*l
     (CART, f"{EQ1}\nl*phi'' + x''cos(phi) = 0", "invalid", "unparsable"),
     (CART, f"{EQ1}\nl*phi__dd + x''*cos(phi) = 0", "invalid", "unparsable"),
-    (CART, f"{EQ1}\nl*phi'' + x''*cos(phi) = 1,5", "invalid", "unparsable"),
+    (CART, f"{EQ1}\nl*phi'' + x''*cos(phi) = 1,5", "wrong", "wrong-value"),  # 1,5 is 1.5
     (CART, "", "missing", "missing"),
     (CART, " \n ; ", "missing", "missing"),
     (CART, None, "missing", "missing"),

@@ -53,6 +53,7 @@ from sympy.solvers.solveset import NonlinearError
 
 from dynagrade.expr import Binary, Expr, ExprError, parse
 from dynagrade.grading.compare import BOUNDARY_SLACK, format_sig, verdict
+from dynagrade.grading.notation import expression_text
 from dynagrade.grading.quantity import AnswerInvalid
 from dynagrade.models import MAX_EQUATIONS, EquationsAnswer, Verdict
 
@@ -81,6 +82,10 @@ MISTAKE_HINTS = {
     ),
     "friction-forgotten": "your equations match the result without friction — include f N",
     "viscosity-forgotten": "your equations match the result without the viscous force −b v",
+    "friction-sense": (
+        "your equations match friction taken in the other sense — friction opposes the sliding "
+        "that starts the motion"
+    ),
     "viscosity-absolute": (
         "your equations match −b v with the absolute velocity — v is relative to body 2"
     ),
@@ -169,7 +174,7 @@ def parse_equations(
         sides = []
         for side in (left, right):
             try:
-                sides.append(parse(side, names))
+                sides.append(parse(expression_text(side)[0], names))
             except ExprError as error:
                 message = student_notation(str(error))
                 raise AnswerInvalid(error.code, f"{where}: {message}") from error
@@ -206,7 +211,12 @@ def _linear_system(
             raise AnswerInvalid("missing-acceleration", f"{q}'' does not appear in your equations")
     accelerations = [sympy.Symbol(q + ACCELERATION_SUFFIX) for q in coordinates]
     try:
-        matrix, rhs = sympy.linear_eq_to_matrix([e.to_sympy() for e in system], accelerations)
+        # Constants are folded to bounded floats: sympy never does exact arithmetic on them.
+        exprs = [e.to_sympy(numeric=True) for e in system]
+    except ExprError as error:
+        raise AnswerInvalid(error.code, str(error)) from error
+    try:
+        matrix, rhs = sympy.linear_eq_to_matrix(exprs, accelerations)
     except NonlinearError as error:
         raise _Rejected(
             "nonlinear",

@@ -175,7 +175,7 @@ def _check_tree(root: yaml.Node, source: str) -> None:
                     if key.value in keys:
                         where = f" at line {key.start_mark.line + 1}" if key.start_mark else ""
                         raise SubmissionRejected(
-                            f"{source}: key {path}{key.value!r} is given twice{where}; "
+                            f"{source}: key {path + key.value!r} is given twice{where}; "
                             "keep only the one you mean"
                         )
                     keys.add(key.value)

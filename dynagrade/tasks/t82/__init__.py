@@ -121,6 +121,12 @@ def _mistakes(path: Path, reference) -> dict[str, dict[str, float]]:  # type: ig
     if row.delta is not None:
         trials["rolling-friction-forgotten"] = {"overrides": {"delta": 0.0}}
     out: dict[str, dict[str, float]] = {}
+    # The book's method (Example 8.2): a1 = d(v1²)/(2 ds) with the coefficients of T frozen,
+    # i.e. the mean v1²/(2s) over the path, not the acceleration at s where A(s) varies.
+    _, s = motion(path)
+    book = differing({"a1": reference.v1**2 / (2.0 * s)}, {"a1": reference.a1})
+    if book:
+        out["book-mean-acceleration"] = book
     for name, kw in trials.items():
         try:
             v1, a1 = energy_theorem(*motion(path, **kw))

@@ -250,6 +250,42 @@ def mistakes(path: Path, sol: Solution) -> dict[str, tuple[str, ...]]:
         if np.allclose(got, right, rtol=1e-9, atol=1e-12):
             continue  # this mistake changes nothing here
         out[name] = equation_texts(replace(sol, eom=wrong))
+    reversed_eom = friction_reversed(path, sol)
+    if reversed_eom is not None:
+        out["friction-sense"] = equation_texts(replace(sol, eom=reversed_eom))
+    return out
+
+
+def friction_reversed(path: Path, sol: Solution) -> EquationsOfMotion | None:
+    """Return the equations with every friction taken in the other sense (None: no friction)."""
+    if sol.direction is None:
+        return None
+    variant, model = model_of(path)
+    subs = substitutions(variant, sol.row, model)
+    return _substituted(raw_equations(path, tuple(-d for d in sol.direction)), subs)
+
+
+def law_mistakes(path: Path, sol: Solution) -> dict[str, tuple[sp.Expr, ...]]:
+    """Return the laws each classic mistake of integrating gives, by mistake name, re-solved.
+
+    ``initial-velocity-forgotten`` / ``initial-position-forgotten``: the table's q'(0) / q(0)
+    taken as zero; ``friction-sense``: the equations with friction in the other sense.
+    """
+    zero = (sp.Integer(0),) * len(sol.q0)
+    trials: dict[str, tuple[EquationsOfMotion, tuple[sp.Expr, ...], tuple[sp.Expr, ...]]] = {}
+    if any(v != 0 for v in sol.qd0):
+        trials["initial-velocity-forgotten"] = (sol.eom, sol.q0, zero)
+    if any(v != 0 for v in sol.q0):
+        trials["initial-position-forgotten"] = (sol.eom, zero, sol.qd0)
+    reversed_eom = friction_reversed(path, sol)
+    if reversed_eom is not None:
+        trials["friction-sense"] = (reversed_eom, sol.q0, sol.qd0)
+    out = {}
+    for name, (eom, q0, qd0) in trials.items():
+        try:
+            out[name] = closed_form(linear_system(eom), q0, qd0, sol.numbers)
+        except NoClosedFormError:
+            continue
     return out
 
 
@@ -295,9 +331,19 @@ def answers(path: Path) -> dict[str, Answer]:
     }
     if sol.laws is None:
         return out
-    for c, law in zip(coords, sol.laws, strict=True):
-        typed = _typed(law, sol).xreplace({T: sp.Symbol("t")})
+    wrong_laws = law_mistakes(path, sol)
+
+    def as_text(law: sp.Expr) -> sp.Expr:
+        return _typed(law, sol).xreplace({T: sp.Symbol("t")})
+
+    for i, (c, law) in enumerate(zip(coords, sol.laws, strict=True)):
+        typed = as_text(law)
         names = {s.name for s in typed.free_symbols} - {"t"}
+        wrong = {
+            name: from_sympy(as_text(laws[i]))
+            for name, laws in wrong_laws.items()
+            if laws[i] != law and {s.name for s in as_text(laws[i]).free_symbols} <= names | {"t"}
+        }
         out[f"{c}_t"] = ExpressionAnswer(
             name=f"{c}_t",
             label=f"{c}(t)",
@@ -306,6 +352,7 @@ def answers(path: Path) -> dict[str, Answer]:
             unit="rad" if c in ANGULAR else "m",
             domain=(0.0, sol.variant.law_horizon),
             parameters=_ranges(sol, names),
+            mistakes=wrong,
             tolerance=tol.get(f"{c}_t", Tolerance()),
         )
     return out
