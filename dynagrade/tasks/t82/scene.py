@@ -65,6 +65,9 @@ class Assumed(Record):
     value: float | str
     unit: Literal["", "cm", "m", "deg", "kg"] = ""
     why: str
+    changes_answer: bool
+    """Whether the value changes an answer (then the sheet prints it): found by perturbing it,
+    see :mod:`dynagrade.assumed`; ``tests/test_assumed.py`` checks the flag."""
 
 
 class Variant(Record):
