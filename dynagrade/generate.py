@@ -105,7 +105,7 @@ def answer_template(data: SheetData, student: Student) -> str:
     lines = [
         f"# dynagrade answer file: task {data.task}, variant {data.variant}",
         f"# Student: {student.name}",
-        "# Write each answer after its name, e.g.  tau: 2.50 s   (see the sheet for the format).",
+        "# Write each answer after its name, as the sheet shows.",
         "# Do not change id, task or variant.",
         f"id: {_yaml_str(student.id)}",
         f"task: {_yaml_str(data.task)}",
@@ -148,14 +148,16 @@ def generate(task_ids: list[str], roster: Path, out: Path, *, seed: int = 0) -> 
             name = safe_name(student.id)
             template = answer_template(data, student)
             figure_rel = f"../../figures/{task_id}/{safe_name(variant)}.svg"
+            answer_rel = f"answers/{task_id}/{name}.yaml"
             sheet_base = out / "sheets" / task_id / name
             for fmt in sheets.FORMATS:
                 text = sheets.render_sheet(
                     data, student_id=student.id, student_name=student.name,
                     answer_template=template, fmt=fmt, figure_file=figure_rel,
+                    answer_file=answer_rel,
                 )  # fmt: skip
                 write_atomic(sheet_base.with_suffix(f".{fmt}"), text)
-            template_path = out / "answers" / task_id / f"{name}.yaml"
+            template_path = out / answer_rel
             write_atomic(template_path, template)
             assignments.append(Assignment(
                 id=student.id, name=student.name, task=task_id, variant=variant,

@@ -223,7 +223,10 @@ class Grade(Record):
 
 
 class DataRow(Record):
-    """One given as the sheet prints it: ``α = 30°`` with a note (an OCR correction, a source)."""
+    """One given as the sheet prints it: ``α = 30°`` with a note (``assumed: figure lost``).
+
+    A row without a symbol is a statement printed as is (``v_B = 2*v_A``).
+    """
 
     symbol: str
     text: str
@@ -240,7 +243,14 @@ class AskedRow(Record):
 
 
 class SheetData(Record):
-    """Everything a task's sheet shows for one variant; presentation lives in templates/."""
+    """Everything a task's sheet shows for one variant; presentation lives in templates/.
+
+    Text is in the variant files' notation (``v_B = 2*v_A``, ``sqrt(2)*r``, ``G4``); the sheet
+    typesets it (:func:`dynagrade.sheets.textbook`); text between backticks is what a student
+    types into the answer file.  ``unknown`` names what the row leaves unknown without asking
+    for it (``P ≠ 0``); ``key_notes`` (transcription notes, OCR corrections, why a value was
+    assumed) appear in the instructor's key only, never on a student's sheet.
+    """
 
     task: str
     task_title: str
@@ -253,6 +263,8 @@ class SheetData(Record):
     asked: tuple[AskedRow, ...]
     assumptions: tuple[str, ...]
     answer_help: str
+    unknown: tuple[str, ...] = ()
+    key_notes: tuple[str, ...] = ()
 
 
 def describe_validation(exc: Exception) -> str:

@@ -49,6 +49,7 @@ class StudentSheet:
     student_name: str
     answer_template: str
     figure_file: str | None = None  # Markdown only: the SVG file the sheet links to
+    answer_file: str | None = None  # where the student's answer file is (answers/<task>/<id>.yaml)
 
 
 @dataclass(frozen=True)
@@ -71,21 +72,139 @@ class KeyEntry:
     steps: tuple[str, ...] = ()
 
 
+# --------------------------------------------------------------------------- typesetting
+#
+# The variant files and task texts write symbols as the answer files do (``v_B = 2*v_A``,
+# ``sqrt(2)*r``, ``m/s^2``, ``alpha``, ``G4``).  A sheet sets them as a textbook does
+# (v_B = 2 v_A with B lowered, √2 r, m/s², α, G₄).  :func:`textbook` does that once, marking
+# subscripts and code spans with control characters; the HTML and Markdown filters then render
+# the marks.  Text between backticks is what a student types into the answer file: kept verbatim.
+
+_SUB_OPEN, _SUB_CLOSE, _CODE_OPEN, _CODE_CLOSE = "\x01", "\x02", "\x03", "\x04"
+_GREEK = {
+    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "theta": "θ",
+    "lambda": "λ", "mu": "μ", "xi": "ξ", "pi": "π", "rho": "ρ", "tau": "τ", "phi": "φ",
+    "psi": "ψ", "omega": "ω", "Delta": "Δ", "Omega": "Ω",
+}  # fmt: skip
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_SUBSCRIPT = dict(zip("0123456789aehijklmnoprstuvx-", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ₋", strict=True))
+_LETTER = "A-Za-zα-ωΑ-Ωẋẏ"
+_NOT_WORD_BEFORE = r"(?<![A-Za-z0-9_.\u0307\u0308α-ωΑ-Ω])"
+_NOT_WORD_AFTER = r"(?![A-Za-z0-9_α-ωΑ-Ω])"
+
+
+def _subscript(text: str) -> str:
+    return f"{_SUB_OPEN}{text}{_SUB_CLOSE}"
+
+
+def _sqrt(text: str) -> str:
+    while True:
+        m = re.search(r"sqrt\(([^()]*)\)", text)
+        if m is None:
+            return text
+        inner = m[1].strip()
+        simple = re.fullmatch(rf"[0-9.{_LETTER}]+", inner)
+        text = text[: m.start()] + ("√" + inner if simple else f"√({inner})") + text[m.end() :]
+
+
+def _point_name(m: re.Match[str]) -> str:
+    return re.sub(r"([A-Z])(\d+)", lambda n: n[1] + _subscript(n[2]), m[0])
+
+
+def _typeset_prose(text: str) -> str:
+    text = _sqrt(text.replace("**", "^"))
+    text = re.sub(
+        r"\^(?:\((-?\d+)\)|(-?\d+))", lambda m: (m[1] or m[2]).translate(_SUPERSCRIPT), text
+    )
+    text = re.sub(r"(\d)\s*deg\b", "\\1°", text)
+    text = re.sub(r"^deg$", "°", text)
+    text = re.sub(r"\bN\s*\*\s*m\b", "N·m", text)
+    text = re.sub(r"\s*\*\s*(?=π|pi\b)", "", text)
+    text = re.sub(r"\s*\*\s*", " ", text)
+    text = text.replace("!=", "≠").replace("<=", "≤").replace(">=", "≥")
+    names = "|".join(_GREEK)
+    text = re.sub(
+        rf"(?<![A-Za-z])({names})(\d*)(?![A-Za-z0-9])",
+        lambda m: _GREEK[m[1]] + (_subscript(m[2]) if m[2] else ""),
+        text,
+    )
+    # v_A, i'_x, v_{B}: an explicit subscript.
+    text = re.sub(
+        rf"([{_LETTER}'\u0307])_\{{?([A-Za-z0-9]+)\}}?",
+        lambda m: m[1] + _subscript(m[2]),
+        text,
+    )
+    # Point names with numbered letters: O1D, OO1, O1A.
+    text = re.sub(rf"{_NOT_WORD_BEFORE}[A-Z]*[A-Z]\d+[A-Z0-9]*{_NOT_WORD_AFTER}", _point_name, text)
+    # One letter and its number (and axis): m1, R2, i2x, ẏ0, φ1.
+    return re.sub(
+        rf"{_NOT_WORD_BEFORE}([{_LETTER}][\u0307\u0308]?)(\d+[xy]?){_NOT_WORD_AFTER}",
+        lambda m: m[1] + _subscript(m[2]),
+        text,
+    )
+
+
+def textbook(text: object) -> str:
+    """Set code notation as a textbook does; subscripts and `code` spans are marked for the filters."""
+    parts = str(text).split("`")
+    if len(parts) % 2 == 0:
+        raise ValueError(f"unbalanced backticks in sheet text: {text!r}")
+    return "".join(
+        _CODE_OPEN + part + _CODE_CLOSE if odd else _typeset_prose(part)
+        for odd, part in ((i % 2 == 1, p) for i, p in enumerate(parts))
+    )
+
+
+def _html(text: object) -> Markup:
+    """Typeset text for HTML: escaped, subscripts as <sub>, code spans as <code>."""
+    out = str(html_escape(textbook(text)))
+    out = out.replace(_SUB_OPEN, "<sub>").replace(_SUB_CLOSE, "</sub>")
+    return Markup(out.replace(_CODE_OPEN, "<code>").replace(_CODE_CLOSE, "</code>"))
+
+
+def _md_escape(text: str) -> str:
+    """Escape Markdown: backslashes before every character that could start markup or a tag."""
+    return re.sub(r"([\\`*_\[\]|#<&])", r"\\\1", text)
+
+
+def _md_subscript(m: re.Match[str]) -> str:
+    inner = m[1]
+    if all(c in _SUBSCRIPT for c in inner):
+        return "".join(_SUBSCRIPT[c] for c in inner)
+    return f"<sub>{_md_escape(inner)}</sub>"
+
+
+def _md_code(m: re.Match[str]) -> str:
+    inner = m[1]
+    fence = "`" * (max((len(r) for r in re.findall(r"`+", inner)), default=0) + 1)
+    pad = " " if inner.startswith("`") or inner.endswith("`") else ""
+    return f"{fence}{pad}{inner}{pad}{fence}"
+
+
 def _md(text: object) -> str:
-    """Escape text for Markdown: HTML specials as entities, emphasis and links with backslashes."""
-    out = str(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-    return re.sub(r"([\\`*_\[\]|#])", r"\\\1", out)
+    """Typeset text for Markdown: escaped, Unicode subscripts (else <sub>), code spans kept."""
+    pieces = re.split(f"({_SUB_OPEN}[^{_SUB_CLOSE}]*{_SUB_CLOSE}|{_CODE_OPEN}[^{_CODE_CLOSE}]*{_CODE_CLOSE})", textbook(text))
+    out = []
+    for piece in pieces:
+        if piece.startswith(_SUB_OPEN):
+            out.append(_md_subscript(re.match(f"{_SUB_OPEN}(.*){_SUB_CLOSE}", piece, re.S)))  # type: ignore[arg-type]
+        elif piece.startswith(_CODE_OPEN):
+            out.append(_md_code(re.match(f"{_CODE_OPEN}(.*){_CODE_CLOSE}", piece, re.S)))  # type: ignore[arg-type]
+        else:
+            out.append(_md_escape(piece))
+    # A leading > would open a block quote.
+    return re.sub(r"^>", r"\\>", "".join(out))
+
+
+def _md_plain(text: object) -> str:
+    """Escape untrusted text (a student's name) for Markdown, without typesetting it."""
+    return _md_escape(str(text))
 
 
 def _fence(text: str) -> str:
     """Return a backtick fence longer than any run of backticks in ``text``."""
     longest = max((len(m) for m in re.findall(r"`+", text)), default=0)
     return "`" * max(3, longest + 1)
-
-
-def _sub(text: object) -> Markup:
-    """Escape text for HTML and set ``v_A`` as v<sub>A</sub>."""
-    return Markup(re.sub(r"_([A-Za-z0-9]+)", r"<sub>\1</sub>", str(html_escape(str(text)))))
 
 
 @functools.cache
@@ -100,8 +219,10 @@ def environment(directory: Path = TEMPLATES) -> jinja2.Environment:
         lstrip_blocks=True,
     )
     env.filters["md"] = _md
+    env.filters["md_plain"] = _md_plain
     env.filters["fence"] = _fence
-    env.filters["sub"] = _sub
+    env.filters["tex"] = _html
+    env.filters["sub"] = _html  # the key's older name of the filter
     env.globals["css"] = Markup((directory / "_style.css").read_text(encoding="utf-8"))
     return env
 
@@ -125,9 +246,13 @@ def render_sheet(
     answer_template: str,
     fmt: Format,
     figure_file: str | None = None,
+    answer_file: str | None = None,
 ) -> str:
-    """Render one student's sheet; in Markdown the figure is the file ``figure_file``."""
-    sheet = StudentSheet(data, student_id, student_name, answer_template, figure_file)
+    """Render one student's sheet; in Markdown the figure is the file ``figure_file``.
+
+    ``answer_file`` is the answer file's path as the student finds it (``answers/8.1/17.yaml``).
+    """
+    sheet = StudentSheet(data, student_id, student_name, answer_template, figure_file, answer_file)
     return render_sheets([sheet], fmt=fmt)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from html.parser import HTMLParser
 
 import jinja2
@@ -34,14 +35,18 @@ def sheet_data(**changes: object) -> SheetData:
         data=(
             DataRow(symbol="α", text="30°"),
             DataRow(symbol="v_A", text="0 m/s"),
-            DataRow(symbol="f", text="0.2", note="printed '0,2': decimal comma"),
+            DataRow(symbol="f", text="0.2"),
+            DataRow(symbol="i3y", text="sqrt(2)*r", note="assumed: figure lost"),
+            DataRow(symbol="", text="v_B = 2*v_A"),
         ),
         asked=(
             AskedRow(name="tau", symbol="τ", meaning="time of motion along AB", unit="s"),
             AskedRow(name="h", symbol="h", meaning="height of B above C", unit="m"),
         ),
         assumptions=("The landing plane BD passes through the edge B.",),
-        answer_help="Write one number per line after the colon, with its unit.",
+        answer_help="Write one number per line after the colon, with its unit: `tau: 2.5 s`.",
+        unknown=("P != 0 is not given",),
+        key_notes=("f: printed '0,2': decimal comma",),
     )
     return SheetData(**(fields | changes))
 
@@ -81,7 +86,7 @@ def well_formed(html: str) -> None:
 def render(fmt: str, name: str = "Anna Petrova", **kw: object) -> str:
     return render_sheet(
         sheet_data(), student_id="2023-017", student_name=name, answer_template=TEMPLATE,
-        fmt=fmt, **kw,
+        fmt=fmt, answer_file="answers/8.1/2023-017.yaml", **kw,
     )  # fmt: skip
 
 
@@ -94,23 +99,32 @@ def test_sheet_shows_everything(fmt: str) -> None:
         "Task 8.1",
         "30°",
         "0.2",
-        "decimal comma",
-        "The book's figure is lost; this drawing is reconstructed from the text.",
+        "= √2 r",
+        "(assumed: figure lost)",
+        "P ≠ 0 is not given",
+        "answers/8.1/2023-017.yaml",
+        "The book's figure is lost; the drawing is reconstructed from the text.",
         "passes through the edge B",
         "Write one number per line",
         "time of motion",
     ):
         assert piece in text, piece
     assert "answers:\n  tau: \n  h: \n" in text
+    assert "decimal comma" not in text  # a transcription note: the key's only
     if fmt == "html":
         well_formed(text)
         assert SVG in text  # the figure is inline
         assert "v<sub>A</sub> = 0 m/s" in text
+        assert "<li>v<sub>B</sub> = 2 v<sub>A</sub></li>" in text
+        assert "<code>tau: 2.5 s</code>" in text
         assert "@page" in text and "size: A4" in text and "<pre" in text
         assert "http" not in text.replace('xmlns="http://www.w3.org/2000/svg"', "")
     else:
         assert "](fig_v01.svg)" in text
-        assert "v\\_A = 0 m/s" in text
+        assert "v<sub>A</sub> = 0 m/s" in text
+        assert "- v<sub>B</sub> = 2 v<sub>A</sub>\n" in text
+        assert "i₃<sub>y</sub>" not in text and "i<sub>3y</sub> = √2 r" in text
+        assert "`tau: 2.5 s`" in text
 
 
 def test_markdown_without_figure_file_says_so() -> None:
@@ -126,7 +140,8 @@ def test_html_escapes_the_student_name() -> None:
 
 def test_markdown_escapes_the_student_name() -> None:
     text = render("md", name="<script>*x*</script>")
-    assert "<script>" not in text and "&lt;script&gt;" in text and "\\*x\\*" in text
+    assert re.search(r"(?<!\\)<script", text) is None
+    assert "\\<script>" in text and "\\*x\\*" in text and "&lt;" not in text
 
 
 def test_answer_template_fence_survives_backticks() -> None:
@@ -180,6 +195,8 @@ def test_key(fmt: str) -> None:
         "0.09810",
         "3.206 m/s²",
         "1.175",
+        "decimal comma",
+        "Transcription notes",
     ):
         assert piece in text, piece
     assert "<b>Ivan</b>" not in text

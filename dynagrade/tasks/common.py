@@ -17,11 +17,16 @@ R = TypeVar("R", bound=BaseModel)
 
 @dataclass(frozen=True)
 class TaskText:
-    """What a task's ``task.yaml`` prints on every sheet."""
+    """What a task's ``task.yaml`` prints on every sheet.
+
+    ``answer_examples`` maps an answer name (or a pattern such as ``a*``) to an example line of
+    the answer file; a sheet prints the examples of the answers it asks for.
+    """
 
     title: str
     statement: str
     answer_help: str
+    answer_examples: dict[str, str]
 
     @classmethod
     def load(cls, directory: Path) -> TaskText:
@@ -29,8 +34,9 @@ class TaskText:
         path = directory / "task.yaml"
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
         try:
-            return cls(data["title"], data["statement"], data["answer_help"])
-        except (KeyError, TypeError) as exc:
+            examples = {str(k): str(v) for k, v in data["answer_examples"].items()}
+            return cls(data["title"], data["statement"], data["answer_help"], examples)
+        except (KeyError, TypeError, AttributeError) as exc:
             raise ValueError(f"{path}: missing key {exc}") from exc
 
 
@@ -89,8 +95,9 @@ class EngineTask:
     def __init__(self, directory: Path, hooks: SceneHooks) -> None:
         self.directory = directory
         self.hooks = hooks
-        text = TaskText.load(directory)
-        self.title, self.statement, self.answer_help = text.title, text.statement, text.answer_help
+        self.text = TaskText.load(directory)
+        self.title, self.statement = self.text.title, self.text.statement
+        self.answer_help = self.text.answer_help
 
     def variant_ids(self) -> list[str]:
         """Return the reconstructed variants on disk, in table order."""

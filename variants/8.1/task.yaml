@@ -8,9 +8,36 @@ statement: >-
   Determine the specified quantities. Consider the body as a material particle and neglect the
   resistance of the air. Take g = 9.81 m/s².
 answer_help: >-
-  Fill in the answer file next to this sheet and hand it in unchanged otherwise. Write each answer
-  as a number and a unit, e.g. "tau: 2.50 s", "alpha: 30 deg", "v_B: 7.53 m/s", "P: 2.05 kN"; a
-  number without a unit is read in the unit the sheet gives. A decimal comma is accepted. The path
-  on BC is an expression in x, e.g. "path_BC: 0.27*x + 0.18*x^2", with x and y in metres measured
-  from B, x to the right and y DOWNWARD (as in the book). Give at least three significant figures;
+  Write each answer after its name as a number and a unit; a number without a unit is read in
+  the unit the sheet gives. A comma works as the decimal point (3,5 is 3.5). Give at least three significant figures;
   answers within 1 % of the reference count as correct.
+# One example per answer name (a pattern such as a* matches every name it fits); the sheet
+# prints those of the answers it asks for. {name} is the answer's name, {q1}, {q2} the coordinates.
+answer_examples:
+  "tau": >-
+    `tau: 2.50 s`
+  "T": >-
+    `T: 0.84 s`
+  "alpha": >-
+    `alpha: 30 deg`
+  "beta": >-
+    `beta: 45 deg`
+  "f": >-
+    `f: 0.15`
+  "l": >-
+    `l: 12.4 m`
+  "h": >-
+    `h: 3.2 m`
+  "d": >-
+    `d: 5.8 m`
+  "b": >-
+    `b: 1.9 m`
+  "v_*": >-
+    `{name}: 7.53 m/s`
+  "P": >-
+    `P: 2.05 kN`
+  "M": >-
+    `M: 350 kg`
+  "path_BC": >-
+    `path_BC: 0.27*x + 0.18*x^2`: the path on BC as an expression in x, with x and y
+    in metres measured from B, x to the right and y downward (as in the book)

@@ -20,8 +20,8 @@ reasoning: >-
   (disk radii cancel); v1 = 0.754 m/s after s = 2 m. Every given enters: β and f through the
   driving force, each mass through A or the work.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
-  R3: {value: 8, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
+  R3: {value: 8, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 1"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, beta: deg, f: "", R2: m, R3: m}

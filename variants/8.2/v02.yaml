@@ -24,7 +24,7 @@ reasoning: >-
   v1 = sqrt(2 a1 s) = 1.279 m/s after s = 2 m. Every given enters: α and f in the drive, β, δ and R3
   in the resistance of roller 3, i3 and R3 in its kinetic energy, each mass in A or in the work.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 2"
   parameters: {m1: kg, m2: kg, m3: kg, alpha: deg, beta: deg, f: "", delta: m, R2: m, R3: m, i3: m}

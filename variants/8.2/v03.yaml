@@ -22,8 +22,8 @@ reasoning: >-
   v1 = sqrt(2 a1 s) = 1.377 m/s after s = 2 m. Every given enters: α and f through the driving force,
   m2 and m3 through A, m3 and m4 through the lifted weight, m1 through both.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
-  R3: {value: 8, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
+  R3: {value: 8, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 3"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, alpha: deg, f: "", R2: m, R3: m}

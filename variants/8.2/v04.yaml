@@ -32,8 +32,8 @@ reasoning: >-
   Every given enters: R2 and i2 in T2 and the crank, R3 and δ in the rolling resistance, m1, m4 in
   the drive and A, m2, m3 in A (m3 also in the resistance).
 assumed:
-  l: {value: "4*R2", unit: m, why: "rod AB = 4·OA, the ratio of the worked example (AB = 4 R3 there); not a given, it sets the path of roller 3 (does not cancel)"}
-  R4: {value: 10, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)"}
+  l: {value: "4*R2", unit: m, why: "rod AB = 4·OA, the ratio of the worked example (AB = 4 R3 there); not a given, it sets the path of roller 3 (does not cancel)", changes_answer: true}
+  R4: {value: 10, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 4"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, delta: m, l: m, R4: m}

@@ -24,7 +24,7 @@ reasoning: >-
   after s = 1.5 m. Every given enters: α, f, m1 in the resistance of load 1, β, δ, R3, m3 in the
   drive of roller 3, m2 and m3 (and m1) in A.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 6"
   parameters: {m1: kg, m2: kg, m3: kg, alpha: deg, beta: deg, f: "", delta: m, R2: m, R3: m}

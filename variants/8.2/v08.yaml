@@ -22,7 +22,7 @@ reasoning: >-
   v1 = sqrt(2 a1 s) = 1.614 m/s after s = 1.75 m. Every given enters: α, f in the drive of load 1,
   β, δ, R3 in the resistance of roller 3, m1, m2, m3 in A and the work.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 8"
   parameters: {m1: kg, m2: kg, m3: kg, alpha: deg, beta: deg, f: "", delta: m, R2: m, R3: m}

@@ -22,7 +22,7 @@ reasoning: >-
   a1 = F/A = 0.2100 m/s² and v1 = sqrt(2 a1 s) = 0.7937 m/s after s = 1.5 m. Every given enters:
   α, f, m1 in the drive, m3, δ, R3 in the rolling resistance, m2, i3, R3, m3 in A.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 9"
   parameters: {m1: kg, m2: kg, m3: kg, alpha: deg, f: "", delta: m, R2: m, R3: m, i3: m}

@@ -23,8 +23,8 @@ reasoning: >-
   Doubt: a movable block 3 carrying load 4 (as in variant 1) fits the row equally well
   (A = m1 + m2/2 + 3 m3/8 + m4/4, F = g [m1 (sin α − f cos α) − (m3 + m4)/2]); check against the book.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
-  R3: {value: 8, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
+  R3: {value: 8, unit: cm, why: "uniform disk pulley: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 10"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, alpha: deg, f: "", R2: m, R3: m}

@@ -24,7 +24,7 @@ reasoning: >-
   enters: α, f through load 1's force, β, δ, R3 through the roller's force, i3 and R3 and all
   masses through A.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 11"
   parameters: {m1: kg, m2: kg, m3: kg, R2: m, R3: m, i3: m, alpha: deg, beta: deg, f: "", delta: m}

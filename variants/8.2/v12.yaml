@@ -24,7 +24,7 @@ reasoning: >-
   v1 = √(2 a1 s) = 2.6272 m/s at s = 2.5 m. α and f enter through load 1's force, R2 and i2 through
   wheel 2's inertia, every mass through A or F.
 assumed:
-  R3: {value: 6, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R3: {value: 6, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 12"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, alpha: deg, f: ""}

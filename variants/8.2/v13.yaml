@@ -23,7 +23,7 @@ reasoning: >-
   v1 = √(2 a1 s) = 1.3637 m/s at s = 2 m (load 1 moves up). α, δ and R3 enter through the
   roller's force, R2 and i2 through wheel 2's inertia, every mass through A and F.
 assumed:
-  R4: {value: 8, unit: cm, why: "block 4 is a uniform disk: its radius cancels (drawn size only)"}
+  R4: {value: 8, unit: cm, why: "block 4 is a uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 13"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, R4: m, alpha: deg, delta: m}

@@ -22,7 +22,7 @@ reasoning: >-
   at s = 2 m. R3 and δ enter through the rolling resistance, every mass through A (m1, m3, m4 also
   through F).
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 14"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, R3: m, delta: m}

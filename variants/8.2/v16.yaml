@@ -37,7 +37,7 @@ reasoning: >-
   through the cage's arm R2 + R3 and angle (the planet's weight); without the weight of the planet
   (a horizontal gear) R2 and R3 would both cancel, which is why the gear is taken as vertical.
 assumed:
-  R4: {value: 6, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)"}
+  R4: {value: 6, unit: cm, why: "uniform disk block: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 16"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, R3: m, R4: m}

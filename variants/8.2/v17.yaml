@@ -27,7 +27,7 @@ reasoning: >-
   numerical check of the closed-form geometry). α and f enter through load 1's force, R2 and i2
   through the crank, m3 and m4 through the rod's and slider's motion.
 assumed:
-  l: {value: "3*R2", unit: "", why: "rod length AB = 3 R2 = 60 cm: not given; it does not cancel (rod and slider kinematics), so it is printed on the sheet"}
+  l: {value: "3*R2", unit: "", why: "rod length AB = 3 R2 = 60 cm: not given; it does not cancel (rod and slider kinematics), so it is printed on the sheet", changes_answer: true}
 scene:
   title: "8.2 variant 17"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, l: m, alpha: deg, f: ""}

@@ -22,7 +22,7 @@ reasoning: >-
   v1 = √(2 a1 s) = 2.1610 m/s at s = 1.5 m. α and f enter through load 1's force, R2 and i2 through
   wheel 2's inertia, every mass through A and F.
 assumed:
-  R3: {value: 8, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawn size only)"}
+  R3: {value: 8, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 19"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, alpha: deg, f: ""}

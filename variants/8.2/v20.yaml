@@ -29,8 +29,8 @@ reasoning: >-
   mean v1²/(2s) = 0.0806 m/s²). α, f through load 1, R2, i2 through wheel 2, R3, δ, m3 through the
   roller.
 assumed:
-  l: {value: "4*R2", unit: "", why: "length of link AB = 4 R2 = 80 cm (as in the worked example): not given; it does not cancel (the roller's path and A'), so it is printed on the sheet"}
-  L3: {value: 40, unit: cm, why: "length of the massless link BC: a drawing choice, it cancels"}
+  l: {value: "4*R2", unit: "", why: "length of link AB = 4 R2 = 80 cm (as in the worked example): not given; it does not cancel (the roller's path and A'), so it is printed on the sheet", changes_answer: true}
+  L3: {value: 40, unit: cm, why: "length of the massless link BC: a drawing choice, it cancels", changes_answer: false}
 scene:
   title: "8.2 variant 20"
   parameters: {m1: kg, m2: kg, m3: kg, R2: m, i2: m, R3: m, l: m, L3: m, alpha: deg, f: "", delta: m}

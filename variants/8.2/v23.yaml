@@ -22,7 +22,7 @@ reasoning: >-
   a1 = 0.21340·9.81/2.66 = 0.7870 m/s² and v1 = √(2 a1 s) = 1.255 m/s after s = 1 m. α and f
   enter the resistance of load 1, R2 and i2 the inertia of pulley 2, every mass A or the work.
 assumed:
-  R3: {value: 8, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R3: {value: 8, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 23"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, alpha: deg, f: ""}

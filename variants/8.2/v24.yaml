@@ -29,7 +29,7 @@ reasoning: >-
   would be wrong here). Every mass, R2, i2, R3 and δ enter; l and the initial pin angle are
   assumptions that do not cancel (they fix Δx_C and dA/ds).
 assumed:
-  l: {value: "4*R2", unit: m, why: "length of the massless rod AB, not in the table: taken as 4 R2 like AB = 4 R3 in the worked example; it does NOT cancel (enters Δx_C and dA/ds)"}
+  l: {value: "4*R2", unit: m, why: "length of the massless rod AB, not in the table: taken as 4 R2 like AB = 4 R3 in the worked example; it does NOT cancel (enters Δx_C and dA/ds)", changes_answer: true}
 scene:
   title: "8.2 variant 24"
   parameters: {m1: kg, m2: kg, m3: kg, R2: m, i2: m, R3: m, delta: m, l: m}

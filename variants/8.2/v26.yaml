@@ -28,9 +28,9 @@ reasoning: >-
   enter; the rod's moment of inertia m3 l²/12 does not enter at this instant (ω3 = 0), as in the
   worked example; r, R5 and l are assumptions that do not cancel.
 assumed:
-  R5: {value: "R2", unit: m, why: "pulley 5 equals pulley 2 (note: equal masses and moments of inertia); taken with the same radius; it does NOT cancel (ω5 = v1/R5)"}
-  r: {value: "R2/4", unit: m, why: "radius of the crank pin A on pulley 2, not in the table: R2/4, small enough to keep every strand of the thread taut all the way (R2/3 is marginal, R2/2 and R2 let it go slack); it does NOT cancel"}
-  l: {value: "4*R2", unit: m, why: "length of connecting rod 3, not in the table: 4 R2 like AB = 4 R3 in the worked example; it does NOT cancel (enters dA/ds at the final position)"}
+  R5: {value: "R2", unit: m, why: "pulley 5 equals pulley 2 (note: equal masses and moments of inertia); taken with the same radius; it does NOT cancel (ω5 = v1/R5)", changes_answer: true}
+  r: {value: "R2/4", unit: m, why: "radius of the crank pin A on pulley 2, not in the table: R2/4, small enough to keep every strand of the thread taut all the way (R2/3 is marginal, R2/2 and R2 let it go slack); it does NOT cancel", changes_answer: true}
+  l: {value: "4*R2", unit: m, why: "length of connecting rod 3, not in the table: 4 R2 like AB = 4 R3 in the worked example; it does NOT cancel (enters dA/ds at the final position)", changes_answer: true}
 scene:
   title: "8.2 variant 26"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R5: m, r: m, l: m}

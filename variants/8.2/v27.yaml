@@ -23,7 +23,7 @@ reasoning: >-
   and v1 = √(2 a1 s) = 2.649 m/s after s = 2 m. α and δ enter the drive, R2 and i2 pulley 2's
   inertia, every mass A or the work.
 assumed:
-  R4: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R4: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 27"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, i2: m, R3: m, R4: m, alpha: deg, delta: m}

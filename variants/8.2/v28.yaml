@@ -30,7 +30,7 @@ reasoning: >-
   (at the start T3 = m3 v1²/6) but not at the final instant (ω3 = 0, as in the worked example);
   every given enters, l only in a1.
 assumed:
-  l: {value: "4*R2", unit: m, why: "length of rod 3, not in the table: 4 R2 like AB = 4 R3 in the worked example; it cancels in v1 but NOT in a1 (enters dA/ds at the final position)"}
+  l: {value: "4*R2", unit: m, why: "length of rod 3, not in the table: 4 R2 like AB = 4 R3 in the worked example; it cancels in v1 but NOT in a1 (enters dA/ds at the final position)", changes_answer: true}
 scene:
   title: "8.2 variant 28"
   parameters: {m1: kg, m2: kg, m3: kg, R2: m, i2: m, l: m, alpha: deg, f: ""}

@@ -23,7 +23,7 @@ reasoning: >-
   0.293753·9.81/1.3125 = 2.196 m/s² and v1 = √(2 a1 s) = 3.246 m/s after s = 2.4 m. β and f enter
   the drive of load 1, α, δ and R3 the resistance of the roller, each mass A or the work.
 assumed:
-  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)"}
+  R2: {value: 10, unit: cm, why: "uniform disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.2 variant 29"
   parameters: {m1: kg, m2: kg, m3: kg, R2: m, R3: m, alpha: deg, beta: deg, f: "", delta: m}

@@ -27,7 +27,7 @@ reasoning: >-
   = 1.732 cm (the book prints 1.74 cm: a slip). The rod's length cancels.
 hand: "Q*r1*r3*cos(alpha*pi/180)/(c*r2*l)"
 assumed:
-  AB: {value: 60, unit: cm, why: "not given; any length gives the same h (only α and β matter)"}
+  AB: {value: 60, unit: cm, why: "not given; any length gives the same h (only α and β matter)", changes_answer: false}
 scene:
   title: "8.3 worked example"
   parameters: {Q: N, c: N/m, h: m, r1: m, r2: m, r3: m, l: m, AB: m, alpha: deg, beta: deg}

@@ -10,8 +10,20 @@ statement: >-
   horizontal plane (they do not), as the sheet says. A spring's deflection h is measured from
   its unstressed length, as compression or extension as stated; its force is c·h.
 answer_help: >-
-  Fill in the answer file next to this sheet with a number and a unit, e.g. "P: 346.4 N",
-  "M: 40 N*m", "Q: 375 N", "c: 62.5 N/cm" or "h: 1.732 cm" (kN, N/m, mm ... are converted). Forces
+  Write the answer after its name as a number and a unit (kN, N/m, mm ... are converted). Forces
   and moments are magnitudes, acting in the sense drawn; h is the magnitude of the compression or
   extension stated on the sheet. Give at least three significant figures; answers within 1 % of
   the reference count as correct.
+# One example per answer name (a pattern such as a* matches every name it fits); the sheet
+# prints those of the answers it asks for. {name} is the answer's name, {q1}, {q2} the coordinates.
+answer_examples:
+  "P": >-
+    `P: 346.4 N`
+  "M": >-
+    `M: 40 N*m`
+  "Q": >-
+    `Q: 375 N`
+  "c": >-
+    `c: 62.5 N/cm`
+  "h": >-
+    `h: 1.732 cm`

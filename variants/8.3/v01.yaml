@@ -22,7 +22,7 @@ reasoning: >-
   M δφ − P OA δφ = 0 gives P = M/OA = 20/0.1 = 200 N; the rod's length cancels.
 hand: "M/OA"
 assumed:
-  AB: {value: "2*OA", why: "not given; any length gives the same P (AB translates instantaneously)"}
+  AB: {value: "2*OA", why: "not given; any length gives the same P (AB translates instantaneously)", changes_answer: false}
 scene:
   title: "8.3 variant 1"
   parameters: {OA: m, AB: m, M: N*m, P: N}

@@ -23,8 +23,8 @@ reasoning: >-
   M = P O1A / sin φ = 100·0.2/0.5 = 40 N·m.
 hand: "P*O1A/sin(phi*pi/180)"
 assumed:
-  phi: {value: 30, unit: deg, why: "the drawn inclination of the rocker (the figure is lost)"}
-  L: {value: 30, unit: cm, why: "the rocker's drawn length; it does not change M"}
+  phi: {value: 30, unit: deg, why: "the drawn inclination of the rocker (the figure is lost)", changes_answer: true}
+  L: {value: 30, unit: cm, why: "the rocker's drawn length; it does not change M", changes_answer: false}
 scene:
   title: "8.3 variant 2"
   parameters: {O1A: m, phi: deg, L: m, P: N, M: N*m}

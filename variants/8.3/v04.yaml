@@ -20,7 +20,7 @@ reasoning: >-
   P OA δφ − c h OC δφ = 0 gives c = P OA/(h OC) = 200·5/(4·4) = 62.5 N/cm. OA itself cancels.
 hand: "P*OA/(h*OC)"
 assumed:
-  OA: {value: 50, unit: cm, why: "not given (only OC:OA = 4:5 is); any length gives the same c"}
+  OA: {value: 50, unit: cm, why: "not given (only OC:OA = 4:5 is); any length gives the same c", changes_answer: false}
 scene:
   title: "8.3 variant 4"
   parameters: {OA: m, OC: m, P: N, c: N/m, h: m}

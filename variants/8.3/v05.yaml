@@ -20,8 +20,8 @@ reasoning: >-
   M δφ − P 2 OA sin α δφ = 0 gives P = M/(2 OA sin α) = 10/(2·1·0.5) = 10 N.
 hand: "M/(2*OA*sin(alpha*pi/180))"
 assumed:
-  alpha: {value: 30, unit: deg, why: "the drawn inclination of OA to OB (the figure is lost)"}
-  AB: {value: "OA", why: "a symmetric toggle (the figure is lost); AB changes P unless it equals OA"}
+  alpha: {value: 30, unit: deg, why: "the drawn inclination of OA to OB (the figure is lost)", changes_answer: true}
+  AB: {value: "OA", why: "a symmetric toggle (the figure is lost); AB changes P unless it equals OA", changes_answer: true}
 scene:
   title: "8.3 variant 5"
   parameters: {OA: m, AB: m, alpha: deg, M: N*m, P: N}

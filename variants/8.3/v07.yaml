@@ -24,7 +24,7 @@ reasoning: >-
   OA itself cancels.
 hand: "c*h*OC/OA"
 assumed:
-  OA: {value: 30, unit: cm, why: "not given (only OC = OA is); any length gives the same P"}
+  OA: {value: 30, unit: cm, why: "not given (only OC = OA is); any length gives the same P", changes_answer: false}
 scene:
   title: "8.3 variant 7"
   parameters: {OA: m, OC: m, P: N, c: N/m, h: m}

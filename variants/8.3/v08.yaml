@@ -26,8 +26,8 @@ reasoning: >-
   Q = 2 (P + c h) tan α = 2·(200 + 1000·0.02)·tan 30° = 254.03 N.
 hand: "2*(P + c*h)*tan(alpha*pi/180)"
 assumed:
-  alpha: {value: 30, unit: deg, why: "the drawn inclination of OC to the guide (the figure is lost)"}
-  AC: {value: 30, unit: cm, why: "not given (only OC = AC is); any length gives the same Q"}
+  alpha: {value: 30, unit: deg, why: "the drawn inclination of OC to the guide (the figure is lost)", changes_answer: true}
+  AC: {value: 30, unit: cm, why: "not given (only OC = AC is); any length gives the same Q", changes_answer: false}
 scene:
   title: "8.3 variant 8"
   parameters: {OC: m, AC: m, alpha: deg, P: N, c: N/m, h: m, Q: N}

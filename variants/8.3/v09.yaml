@@ -23,7 +23,7 @@ reasoning: >-
   M = Q OA sin φ = 200·0.20·sin 60° = 34.641 N·m.
 hand: "Q*OA*sin(phi*pi/180)"
 assumed:
-  phi: {value: 60, unit: deg, why: "the drawn inclination of the crank to the guide (the figure is lost)"}
+  phi: {value: 60, unit: deg, why: "the drawn inclination of the crank to the guide (the figure is lost)", changes_answer: true}
 scene:
   title: "8.3 variant 9"
   parameters: {OA: m, phi: deg, Q: N, M: N*m}

@@ -25,8 +25,8 @@ reasoning: >-
   P = M cos α/OA = 300·cos 30°/0.20 = 1299.04 N. The rod's length cancels.
 hand: "M*cos(alpha*pi/180)/OA"
 assumed:
-  alpha: {value: 30, unit: deg, why: "the drawn inclination of the rod to the guide (the figure is lost)"}
-  AB: {value: "2*OA", why: "not given; any length gives the same P (only the angles matter)"}
+  alpha: {value: 30, unit: deg, why: "the drawn inclination of the rod to the guide (the figure is lost)", changes_answer: true}
+  AB: {value: "2*OA", why: "not given; any length gives the same P (only the angles matter)", changes_answer: false}
 scene:
   title: "8.3 variant 11"
   parameters: {OA: m, AB: m, alpha: deg, M: N*m, P: N}

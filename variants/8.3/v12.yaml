@@ -26,7 +26,7 @@ reasoning: >-
   gives P = M (O1O² + OA²)/(O1D OA²) = 100·(0.09 + 0.04)/(0.60·0.04) = 541.67 N.
 hand: "M*(O1O^2 + OA^2)/(O1D*OA^2)"
 assumed:
-  O1O: {value: 30, unit: cm, why: "the distance between the axes (the figure is lost); O1O > OA, a crank that turns fully"}
+  O1O: {value: 30, unit: cm, why: "the distance between the axes (the figure is lost); O1O > OA, a crank that turns fully", changes_answer: true}
 scene:
   title: "8.3 variant 12"
   parameters: {O1D: m, OA: m, O1O: m, M: N*m, P: N}

@@ -25,8 +25,8 @@ reasoning: >-
   Then M δφ − P OA δφ/cos 45° = 0 gives P = M cos 45°/OA = 200·0.70711/0.40 = 353.55 N.
 hand: "M*cos(45*pi/180)/OA"
 assumed:
-  AB: {value: "2*OA", why: "the coupler's length (the figure is lost); it does not change P"}
-  O1B: {value: "sqrt(2)*OA", why: "the rocker's length (the figure is lost): puts O1 at the level of O; it does not change P"}
+  AB: {value: "2*OA", why: "the coupler's length (the figure is lost); it does not change P", changes_answer: false}
+  O1B: {value: "sqrt(2)*OA", why: "the rocker's length (the figure is lost): puts O1 at the level of O; it does not change P", changes_answer: false}
 scene:
   title: "8.3 variant 13"
   parameters: {OA: m, AB: m, O1B: m, M: N*m, P: N}

@@ -26,7 +26,7 @@ reasoning: >-
   OA itself cancels (only the ratio OB/OA enters).
 hand: "c*h - Q*OA/OB"
 assumed:
-  OA: {value: 30, unit: cm, why: "not given (only OB = 2·OA is); any length gives the same P"}
+  OA: {value: 30, unit: cm, why: "not given (only OB = 2·OA is); any length gives the same P", changes_answer: false}
 scene:
   title: "8.3 variant 14"
   parameters: {OA: m, OB: m, Q: N, c: N/m, h: m, P: N}

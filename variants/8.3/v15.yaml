@@ -29,8 +29,8 @@ reasoning: >-
   lever's arms and OC also through the toggle (with AC fixed, a longer OC tilts CA).
 hand: "2*Q*sin(alpha*pi/180) + c*h*OD/OC"
 assumed:
-  AC: {value: 20, unit: cm, why: "not given (only AC = OC = OD is); the drawn length"}
-  alpha: {value: 30, unit: deg, why: "the drawn inclination of OC to the guide (the figure is lost)"}
+  AC: {value: 20, unit: cm, why: "not given (only AC = OC = OD is); the drawn length", changes_answer: false}
+  alpha: {value: 30, unit: deg, why: "the drawn inclination of OC to the guide (the figure is lost)", changes_answer: true}
 scene:
   title: "8.3 variant 15"
   parameters: {AC: m, OC: m, OD: m, alpha: deg, Q: N, c: N/m, h: m, P: N}

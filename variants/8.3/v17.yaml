@@ -22,7 +22,7 @@ reasoning: >-
   P = M/(OA sin φ) = 200/(0.2·0.5) = 2000 N.
 hand: "M/(OA*sin(phi*pi/180))"
 assumed:
-  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide (the figure is lost)"}
+  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide (the figure is lost)", changes_answer: true}
 scene:
   title: "8.3 variant 17"
   parameters: {OA: m, phi: deg, M: N*m, P: N}

@@ -24,7 +24,7 @@ reasoning: >-
   gives P = M r2/(r1 OA) = 100·0.3/(0.2·0.25) = 600 N; the rod's length cancels.
 hand: "M*r2/(r1*OA)"
 assumed:
-  AB: {value: "2*OA", why: "not given; any length gives the same P (AB translates instantaneously)"}
+  AB: {value: "2*OA", why: "not given; any length gives the same P (AB translates instantaneously)", changes_answer: false}
 scene:
   title: "8.3 variant 19"
   parameters: {r1: m, r2: m, OA: m, AB: m, M: N*m, P: N}

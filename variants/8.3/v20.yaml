@@ -29,7 +29,7 @@ reasoning: >-
   constraints independent.)
 hand: "2*OA*(P*sin(phi*pi/180) + Q*cos(phi*pi/180))"
 assumed:
-  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide of B (the figure is lost)"}
+  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide of B (the figure is lost)", changes_answer: true}
 scene:
   title: "8.3 variant 20"
   parameters: {OA: m, AB: m, AC: m, phi: deg, Q: N, P: N, M: N*m}

@@ -28,8 +28,8 @@ reasoning: >-
   longer DC changes β.
 hand: "2*P*OA*cos(phi*pi/180)*tan(asin((2*OA*sin(phi*pi/180) - yD)/DC))"
 assumed:
-  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide of B (the figure is lost)"}
-  yD: {value: 12.5, unit: cm, why: "the height of the guide of D above O (the figure is lost); it gives β = 30°"}
+  phi: {value: 30, unit: deg, why: "the drawn inclination of the crank to the guide of B (the figure is lost)", changes_answer: true}
+  yD: {value: 12.5, unit: cm, why: "the height of the guide of D above O (the figure is lost); it gives β = 30°", changes_answer: true}
 scene:
   title: "8.3 variant 21"
   parameters: {OA: m, AB: m, AC: m, DC: m, phi: deg, yD: m, P: N, M: N*m}

@@ -15,7 +15,7 @@ configuration:
   - "P at A, Q at B and the spring at D are all at right angles to the lever: P and Q downwards, the spring above D"
 assumptions:
   - "The mechanism lies in a horizontal plane (the statement, variant 24): the weights do no work; Q is a force ('down' is a direction in the drawing)."
-  - "The row's 'AD = OD = OBcm' has lost the number of OB in the OCR: OB = 30 cm is assumed. The answer does not depend on it: with AD = OD = OB it enters only through the ratios AD/OB and OD/OB."
+  - "The length OB is not given: OB = 30 cm is assumed. The answer does not depend on it: with AD = OD = OB it enters only through the ratios AD/OB and OD/OB."
   - "The spring is compressed by h (the table's note); it pushes D away from its support, downwards."
 reasoning: >-
   The row gives the relation AD = OD = OB, P, c and h and asks for Q: a lever with three points
@@ -25,7 +25,7 @@ reasoning: >-
   = P·2 + c h = 2·250 + 15000·0.025 = 500 + 375 = 875 N, whatever the lost length OB.
 hand: "(P*(OD + AD) + c*h*OD)/OB"
 assumed:
-  OB: {value: 30, unit: cm, why: "the number is lost in the OCR ('AD = OD = OBcm'); Q does not depend on it (AD = OD = OB)"}
+  OB: {value: 30, unit: cm, why: "the number is lost in the OCR ('AD = OD = OBcm'); Q does not depend on it (AD = OD = OB)", changes_answer: false}
 scene:
   title: "8.3 variant 24"
   parameters: {OB: m, OD: m, AD: m, P: N, Q: N, c: N/m, h: m}

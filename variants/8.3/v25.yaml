@@ -25,7 +25,7 @@ reasoning: >-
   P = (Q (OD + DB) − c h OD)/AO = 400·1.6 − 12000·0.03·0.8 = 640 − 288 = 352 N.
 hand: "(Q*(OD + DB) - c*h*OD)/AO"
 assumed:
-  AO: {value: 50, unit: cm, why: "not given (only OD = DB = 0.8·AO); any length gives the same P"}
+  AO: {value: 50, unit: cm, why: "not given (only OD = DB = 0.8·AO); any length gives the same P", changes_answer: false}
 scene:
   title: "8.3 variant 25"
   parameters: {AO: m, OD: m, DB: m, Q: N, P: N, c: N/m, h: m}

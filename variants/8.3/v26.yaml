@@ -26,7 +26,7 @@ reasoning: >-
   = (120 + 500·0.25)/(0.02·0.25) N/m = 49000 N/m = 490 N/cm; the rod's length cancels.
 hand: "(M + P*OA)/(h*OA)"
 assumed:
-  AB: {value: "2*OA", why: "not given; any length gives the same c (AB translates instantaneously)"}
+  AB: {value: "2*OA", why: "not given; any length gives the same c (AB translates instantaneously)", changes_answer: false}
 scene:
   title: "8.3 variant 26"
   parameters: {OA: m, AB: m, M: N*m, P: N, c: N/m, h: m}

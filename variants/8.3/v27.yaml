@@ -26,8 +26,8 @@ reasoning: >-
   = 2·18000·0.02·tan 30° = 720·0.57735 = 415.69 N. The length OB cancels; AB ≠ OB would change P.
 hand: "c*h*tan(alpha*pi/180)*(1 + OB*cos(alpha*pi/180)/sqrt(AB**2 - OB**2*sin(alpha*pi/180)**2))"
 assumed:
-  OB: {value: 40, unit: cm, why: "not given (only OB = AB); any length gives the same P"}
-  alpha: {value: 30, unit: deg, why: "the drawn inclination of the links to the guide (the figure is lost)"}
+  OB: {value: 40, unit: cm, why: "not given (only OB = AB); any length gives the same P", changes_answer: false}
+  alpha: {value: 30, unit: deg, why: "the drawn inclination of the links to the guide (the figure is lost)", changes_answer: true}
 scene:
   title: "8.3 variant 27"
   parameters: {OB: m, AB: m, alpha: deg, P: N, c: N/m, h: m}

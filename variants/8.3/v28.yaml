@@ -23,7 +23,7 @@ reasoning: >-
   Q = P OA/OB = 450·4/5 = 360 N.
 hand: "P*OA/OB"
 assumed:
-  OA: {value: 40, unit: cm, why: "not given (only OB = (5/4)·OA); any length gives the same Q"}
+  OA: {value: 40, unit: cm, why: "not given (only OB = (5/4)·OA); any length gives the same Q", changes_answer: false}
 scene:
   title: "8.3 variant 28"
   parameters: {OA: m, OB: m, P: N, Q: N}

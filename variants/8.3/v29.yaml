@@ -30,9 +30,9 @@ reasoning: >-
   h = M O1A²/(c AO² (O1D + BD)) = 120·0.25/(10000·0.09·1.0) m = 0.03333 m = 3.333 cm.
 hand: "M*(AO**2 + OO1**2)/(c*AO**2*(O1D + BD))"
 assumed:
-  OO1: {value: 40, unit: cm, why: "the distance between the axes O and O1 (the figure is lost); it fixes the drawn position"}
-  O1D: {value: "sqrt(AO^2 + OO1^2)", why: "the stone A is at D in the drawn position (O1D = O1A)"}
-  psi: {value: "atan(OO1/AO)*180/pi", unit: deg, why: "the rocker's drawn inclination, through A"}
+  OO1: {value: 40, unit: cm, why: "the distance between the axes O and O1 (the figure is lost); it fixes the drawn position", changes_answer: true}
+  O1D: {value: "sqrt(AO^2 + OO1^2)", why: "the stone A is at D in the drawn position (O1D = O1A)", changes_answer: true}
+  psi: {value: "atan(OO1/AO)*180/pi", unit: deg, why: "the rocker's drawn inclination, through A", changes_answer: true}
 scene:
   title: "8.3 variant 29"
   parameters: {AO: m, OO1: m, O1D: m, BD: m, psi: deg, M: N*m, c: N/m, h: m}

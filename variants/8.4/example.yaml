@@ -21,8 +21,8 @@ reasoning: >-
   = 2.972 m/s² (the book divides by 3.41 with √3 ≈ 1.73: 2.96); a4 = a1/4 = 0.743 m/s²;
   T1-2 = G1 sin 60° − F − m1 a1 = 0.926 G; T3-4 = G4 + m4 a4 = 1.076 G.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: "1.5*r", why: "the solution: block 3 is a solid cylinder of radius 1.5 r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: "1.5*r", why: "the solution: block 3 is a solid cylinder of radius 1.5 r", changes_answer: false}
 scene:
   title: "8.4 worked example"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, R3: m, f: ""}

@@ -9,7 +9,14 @@ statement: >-
   are solid homogeneous disks. The coefficient of friction is the same for sliding on a plane and
   for the braking shoe. Gravity forces are multiples of G. Take g = 9.81 m/s².
 answer_help: >-
-  Fill in the answer file next to this sheet. Accelerations are numbers with a unit, e.g.
-  "a1: 2.97 m/s^2" (magnitudes, in the direction the system really moves); tensions are
-  multiples of G, e.g. "T_1-2: 0.93 G". Find the true direction of motion first: friction opposes
-  it. Give at least three significant figures; answers within 1 % of the reference are correct.
+  Write each answer after its name. Accelerations are numbers with a unit (magnitudes, in the
+  direction the system really moves); tensions are multiples of G. Find the true direction of
+  motion first: friction opposes it. Give at least three significant figures; answers within 1 %
+  of the reference are correct.
+# One example per answer name (a pattern such as a* matches every name it fits); the sheet
+# prints those of the answers it asks for. {name} is the answer's name, {q1}, {q2} the coordinates.
+answer_examples:
+  "a*": >-
+    `{name}: 2.97 m/s^2`
+  "T_*": >-
+    `{name}: 0.93 G`

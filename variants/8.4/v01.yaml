@@ -20,8 +20,8 @@ reasoning: >-
   v3 = v1/4, ω3 = v1/(4 R3): A = m1 + m2 i2²/R² + 3 m3/16 + 3 m3/32 = 1.78125 m, a1 = (g/4)/1.78125
   = 1.377 m/s², T(1-2) = G1 − m1 a1 = 0.860 G. Every given enters: G1, G2, G3, R/r and i2x.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 1"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m}

@@ -23,7 +23,7 @@ reasoning: >-
   T(1-2) = G1 − m1 a1 = (1 − 2/7) G = 0.7143 G and T(2-3) = G3 + m3 a3 = (1 + 1/7) G = 1.143 G.
   Every given enters: G1, G2, G3, R/r and i2x.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 2"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m}

@@ -24,7 +24,7 @@ reasoning: >-
   T(1-2) = G1 − m1 a1 = 3G (1 − 0.7867) = 0.640 G, T(2-3) = f G3 + m3 a3 = (0.1 + 0.3933) G =
   0.4933 G. Every given enters: G1, G2, G3, R/r, i2x and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 3"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, f: ""}

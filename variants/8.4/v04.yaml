@@ -26,8 +26,8 @@ reasoning: >-
   thread at weight 1, T(1-2) = f G1 + m1 a1 = (0.2 + 0.3556) G = 0.5556 G. Every given enters:
   G1, G2, G3 and f.
 assumed:
-  r2: {value: 10, unit: cm, why: "scale of the drawing: the radii of the solid disks cancel"}
-  r3: {value: "r2", why: "the row's supplementary data: r2 = r3"}
+  r2: {value: 10, unit: cm, why: "scale of the drawing: the radii of the solid disks cancel", changes_answer: false}
+  r3: {value: "r2", why: "the row's supplementary data: r2 = r3", changes_answer: false}
 scene:
   title: "8.4 variant 4"
   parameters: {m1: kg, m2: kg, m3: kg, f: "", r2: m, r3: m}

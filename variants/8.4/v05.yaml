@@ -28,7 +28,7 @@ reasoning: >-
   cutting the threads, T(1-2) = G1 − m1 a1 = 14G/13 = 1.077 G, T(3-4) = G4 + m4 a4 = 15G/13 =
   1.154 G. Every given enters: G1..G4, R/r and i2x.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 5"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m}

@@ -25,7 +25,7 @@ reasoning: >-
   a3 = a1/3 = 0.327 m/s². Cutting the threads: T(1-2) = f G1 + m1 a1 = (0.4 + 0.2) G = 0.600 G,
   T(2-3) = G3 − m3 a3 = (2 − 1/15) G = 1.933 G. Every given enters: G1, G2, G3, R/r, i2x and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 6"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, f: ""}

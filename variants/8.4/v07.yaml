@@ -26,9 +26,9 @@ reasoning: >-
   f G1 cos α − m1 a1 = (1.5321 − 0.9484) G = 0.5836 G. Every given enters: G1, G2, G3, R/r,
   i2x and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels"}
-  alpha: {value: 60, unit: deg, why: "the incline of the worked example (Fig. 114); the table gives no angle"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels", changes_answer: false}
+  alpha: {value: 60, unit: deg, why: "the incline of the worked example (Fig. 114); the table gives no angle", changes_answer: true}
 scene:
   title: "8.4 variant 7"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m, alpha: deg, f: ""}

@@ -26,9 +26,9 @@ reasoning: >-
   centre: 4.277 m/s²); cutting the thread at weight 1, T(1-2) = f G1 + m1 a1 = (0.4 + 0.2907) G =
   0.6907 G. Every given enters: G1, G2, G3, R/r, i2x and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: 10, unit: cm, why: "uniform cylinder rolling without slipping: its radius cancels"}
-  alpha: {value: 60, unit: deg, why: "the incline of the worked example (Fig. 114); the table gives no angle"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: 10, unit: cm, why: "uniform cylinder rolling without slipping: its radius cancels", changes_answer: false}
+  alpha: {value: 60, unit: deg, why: "the incline of the worked example (Fig. 114); the table gives no angle", changes_answer: true}
 scene:
   title: "8.4 variant 8"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m, alpha: deg, f: ""}

@@ -26,7 +26,7 @@ reasoning: >-
   T(2-3) = f G3 + m3 a3 = (0.4 + 0.4567) G = 0.8567 G. Every given enters: G1, G2, G3, R/r, i2x,
   P and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 9"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, P: N, f: ""}

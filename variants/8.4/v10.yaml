@@ -26,8 +26,8 @@ reasoning: >-
   weight 1, T(1-3) = f G1 + m1 a1 = (0.8 + 0.2963) G = 1.096 G. Every given enters: G1, G2, G3,
   R/r, i3x, P and f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R2: {value: 12, unit: cm, why: "uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R2: {value: 12, unit: cm, why: "uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 10"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i3: m, R2: m, P: N, f: ""}

@@ -27,7 +27,7 @@ reasoning: >-
   T(1-2) = f G1 + m1 a1 = 0.8567 G, T(2-3) = G3 − m3 a3 = 0.6300 G, both taut. Every given enters:
   G1 (friction, inertia), G2 and i2x (inertia of 2), G3, G4 (brake), R/r, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 11"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, f: ""}

@@ -26,7 +26,7 @@ reasoning: >-
   1.012 m/s²; T(1-2) = G1 sin60° − f G1 cos60° − m1 a1 = 0.9130 G, T(2-3) = G3 + m3 a3 = 2.206 G,
   both taut. Every given enters: G1, G2 and i2x, G3, G4 (brake), R/r, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 12"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, f: ""}

@@ -25,10 +25,10 @@ reasoning: >-
   generalized force Q = 3P − G4 = (12 − 4) G = 8 G > 0: weight 4 rises. a4 = 8·9.81/30 =
   2.616 m/s²; T(3-4) = G4 + m4 a4 = 5.067 G, taut. Every given enters: G2, G3, G4, i2x, i3x, P.
 assumed:
-  r3: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on it"}
-  r2: {value: "2*r3", unit: "", why: "the table: r2 = 2 r3"}
-  R2: {value: "2*r2", unit: "", why: "drawing only (i2 = r2√2 < R2 needs R2 > 1.41 r2): R2 cancels, only R3/R2 enters"}
-  R3: {value: "1.5*R2", unit: "", why: "the table: R3 = 1.5 R2"}
+  r3: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on it", changes_answer: false}
+  r2: {value: "2*r3", unit: "", why: "the table: r2 = 2 r3", changes_answer: false}
+  R2: {value: "2*r2", unit: "", why: "drawing only (i2 = r2√2 < R2 needs R2 > 1.41 r2): R2 cancels, only R3/R2 enters", changes_answer: false}
+  R3: {value: "1.5*R2", unit: "", why: "the table: R3 = 1.5 R2", changes_answer: false}
 scene:
   title: "8.4 variant 16"
   parameters: {m2: kg, m3: kg, m4: kg, P: N, r2: m, r3: m, R2: m, R3: m, i2: m, i3: m}

@@ -25,8 +25,8 @@ reasoning: >-
   1.3821 G > 0: weight 1 slides down. a1 = 1.3821·9.81/2.59375 = 5.227 m/s²; T(1-2) = G1 sin60°
   − f G1 cos60° − m1 a1 = 0.5664 G, taut. Every given enters: G1, G2, G3, R/r, i2x, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: 12, unit: cm, why: "uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 17"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m, f: ""}

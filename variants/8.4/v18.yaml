@@ -28,7 +28,7 @@ reasoning: >-
   5.727 m/s², a4 = a1/4 = 1.432 m/s²; T(1-2) = G1 sin60° − f G1 cos60° − m1 a1 = 0.2467 G,
   T(3-4) = G4 + m4 a4 = 0.5730 G, both taut. Every given enters: G1..G4, R/r, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 18"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", f: ""}

@@ -28,9 +28,9 @@ reasoning: >-
   0.2696 m/s²; T(1-2) = f G1 + m1 a1 = 0.7957 G, T(3-4) = G4 − m4 a4 = 2.918 G, both taut. Every
   given enters: G1..G4, R/r, i2x, i3x, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  r3: {value: "1.2*r", unit: "", why: "the table: r3 = 1.2 r"}
-  R3: {value: "1.2*r3", unit: "", why: "the table: R3 = 1.2 r3"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  r3: {value: "1.2*r", unit: "", why: "the table: r3 = 1.2 r", changes_answer: false}
+  R3: {value: "1.2*r3", unit: "", why: "the table: R3 = 1.2 r3", changes_answer: false}
 scene:
   title: "8.4 variant 19"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, i3: m, r3: m, R3: m, f: ""}

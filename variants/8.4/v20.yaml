@@ -28,9 +28,9 @@ reasoning: >-
   T(1-2) = f G1 + m1 a1 = 1.182 G, T(3-4) = G4 − m4 a4 = 2.881 G, both taut. Every given enters:
   G1..G4, R/r, i2x, i3x, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  r2: {value: "1.5*r", unit: "", why: "the table: r2 = 1.5 r"}
-  R2: {value: "1.2*r2", unit: "", why: "the table: R2 = 1.2 r2"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  r2: {value: "1.5*r", unit: "", why: "the table: r2 = 1.5 r", changes_answer: false}
+  R2: {value: "1.2*r2", unit: "", why: "the table: R2 = 1.2 r2", changes_answer: false}
 scene:
   title: "8.4 variant 20"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, i3: m, r2: m, R2: m, f: ""}

@@ -31,8 +31,8 @@ reasoning: >-
   pulley 2 against P. a1 = 4.25 g/5.1875 = 8.037 m/s²; T(1-2) = G1 − m1 a1 = 5G(1 − 0.8193) =
   0.9036 G. Every given enters: G1, G2, G3, R/r (ratio 3/4), i3x and P.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R2: {value: 8, unit: cm, why: "guide pulley 2 is a uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R2: {value: 8, unit: cm, why: "guide pulley 2 is a uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 21"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i3: m, R2: m, P: N}

@@ -27,8 +27,8 @@ reasoning: >-
   Q = P + G2 − G1 = 0.2 G; a1 = 0.2 g/1.9 = 1.0326 m/s²; T(1-3) = G1 + m1 a1 = G(1 + 0.10526) =
   1.1053 G. Every given enters: G1, G2, G3, R/r, i3x and P.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 22"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i3: m, R2: m, P: N}

@@ -29,8 +29,8 @@ reasoning: >-
   a1 = (g/3)/1.19467 = 2.737 m/s²; T(1-2) = G1 + m1 a1 = G(1 + 0.27902) = 1.2790 G.
   Every given enters: G1, G2, G3, R/r, i2x and P; R3 = 1.2r is kept as the table says but cancels.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: "1.2*r", unit: m, why: "the table's R3 = 1.2 r (radius of the uniform roller 3; it cancels)"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: "1.2*r", unit: m, why: "the table's R3 = 1.2 r (radius of the uniform roller 3; it cancels)", changes_answer: false}
 scene:
   title: "8.4 variant 23"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m, P: N}

@@ -26,8 +26,8 @@ reasoning: >-
   T(1-2) = G1 + m1 a1 = 2G(1 + 0.51282) = 3.0256 G; T(3-4) = G4 − m4 a4 = 8G(1 − 0.25641) =
   5.9487 G. Every given enters: G1, G2, G3, G4.
 assumed:
-  r2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)"}
-  r3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawing only)"}
+  r2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
+  r3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
 scene:
   title: "8.4 variant 24"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r2: m, r3: m}

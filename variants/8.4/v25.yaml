@@ -29,9 +29,9 @@ reasoning: >-
   a1 = 8 g/14.5 = 5.412 m/s²; T(1-2) = G1 − m1 a1 = 6G(1 − 0.55172) = 2.6897 G.
   Every given enters: G1, G2, G3, G4.
 assumed:
-  r3: {value: 10, unit: cm, why: "pulley 3 is a uniform disk: its radius cancels (drawing only)"}
-  r4: {value: "r3", unit: m, why: "the table's r3 = r4 (roller 4 is a uniform cylinder: its radius cancels)"}
-  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels (drawing only)"}
+  r3: {value: 10, unit: cm, why: "pulley 3 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
+  r4: {value: "r3", unit: m, why: "the table's r3 = r4 (roller 4 is a uniform cylinder: its radius cancels)", changes_answer: false}
+  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
 scene:
   title: "8.4 variant 25"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r3: m, r4: m, R2: m}

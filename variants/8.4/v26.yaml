@@ -25,8 +25,8 @@ reasoning: >-
   Q = G1 = 6G, weight 1 descends: a1 = 6 g/7.25 = 8.119 m/s²; T(1-2) = G1 − m1 a1 =
   6G(1 − 0.82759) = 1.0345 G. Every given enters: G1, G2, G3.
 assumed:
-  r2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)"}
-  r3: {value: "r2", unit: m, why: "the table's r3 = r2 (roller 3 is a uniform cylinder: its radius cancels)"}
+  r2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
+  r3: {value: "r2", unit: m, why: "the table's r3 = r2 (roller 3 is a uniform cylinder: its radius cancels)", changes_answer: false}
 scene:
   title: "8.4 variant 26"
   parameters: {m1: kg, m2: kg, m3: kg, r2: m, r3: m}

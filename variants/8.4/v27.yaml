@@ -30,7 +30,7 @@ reasoning: >-
   0.9016 G (55/61); T(3-4) = G4 + m4 a4 = 4G(1 + 1/61) = 4.0656 G. Every given enters: G1..G4,
   R/r, i2x, i3x.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
 scene:
   title: "8.4 variant 27"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i2: m, i3: m}

@@ -28,8 +28,8 @@ reasoning: >-
   the system: a1 = 0.7 g/6.5 = 1.0565 m/s² (7g/65); T(1-2) = m1 a1 + f G1 = G(21/65 + 0.3) =
   0.6231 G. Every given enters: G1 (inertia and friction), G2, G3, R/r, i2x, f.
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels", changes_answer: false}
 scene:
   title: "8.4 variant 28"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R_over_r: "", i2: m, R3: m, f: ""}

@@ -30,9 +30,9 @@ reasoning: >-
   (0.68354 g); T(1-2) = G1 − m1 a1 = 6G(1 − 0.68354) = 1.8987 G. Every given enters: G1..G4,
   R/r (pulley and roller), i3x (and through i4 = i3 the roller).
 assumed:
-  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r"}
-  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels"}
-  i4: {value: "i3", why: "the table: i4x = i3x"}
+  r: {value: 10, unit: cm, why: "scale of the drawing: the answers do not depend on r", changes_answer: false}
+  R2: {value: 12, unit: cm, why: "block 2 is a uniform disk: its radius cancels", changes_answer: false}
+  i4: {value: "i3", why: "the table: i4x = i3x", changes_answer: false}
 scene:
   title: "8.4 variant 29"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R_over_r: "", i3: m, i4: m, R2: m}

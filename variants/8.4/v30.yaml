@@ -29,8 +29,8 @@ reasoning: >-
   T(3-4) = G4 − m4 a4 = 2G(1 − 0.037333) = 1.9253 G. Every given enters: G1 (inertia and
   friction), G2, G3, G4, f.
 assumed:
-  R2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)"}
-  R3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawing only)"}
+  R2: {value: 10, unit: cm, why: "pulley 2 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
+  R3: {value: 12, unit: cm, why: "block 3 is a uniform disk: its radius cancels (drawing only)", changes_answer: false}
 scene:
   title: "8.4 variant 30"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, R2: m, R3: m, f: ""}

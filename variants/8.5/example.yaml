@@ -18,7 +18,7 @@ reasoning: >-
   λ_K = 3y. T = (m1 + m2/2 + 16/3 m6 + 6 m4) ẏ²/2 = 24 ẏ²/2 (kg), Π = (9c − 8G6/l) y²/2 with
   c = 2000 N/m, so k = √(17607.6/24) = 27.09 1/s and T = 0.232 s; a = √(0.2² + (8/27.09)²) = 0.357 cm.
 assumed:
-  r4: {value: 10, unit: cm, why: "solid disk 4: its radius cancels"}
+  r4: {value: 10, unit: cm, why: "solid disk 4: its radius cancels", changes_answer: false}
 cancels:
   r4: "a solid disk rolling: its radius cancels in T"
 scene:

@@ -9,8 +9,17 @@ statement: >-
   drawn at rest. y0 is the initial deflection of load 1 (cm) and ẏ0 its initial velocity along
   the vertical (cm/s). Take g = 9.81 m/s².
 answer_help: >-
-  Fill in the answer file next to this sheet. Write k as "k: 27.1 1/s" (or "rad/s"), the period
-  as "T: 0.232 s", the amplitude as "a: 0.357 cm", and the law as an expression in t (seconds)
-  giving y in cm, e.g. "y_t: 0.2*cos(27.1*t) + 0.295*sin(27.1*t)"; any equivalent form is right
-  (a*sin(k*t + b), a*cos(k*t - c)). Give at least three significant figures; answers within 1 %
-  of the reference count as correct.
+  Write each answer after its name; k in 1/s (or rad/s), the law as an expression in t (seconds)
+  giving y in cm; any equivalent form of the law is right (a*sin(k*t + b), a*cos(k*t - c)). Give at
+  least three significant figures; answers within 1 % of the reference count as correct.
+# One example per answer name (a pattern such as a* matches every name it fits); the sheet
+# prints those of the answers it asks for. {name} is the answer's name, {q1}, {q2} the coordinates.
+answer_examples:
+  "k": >-
+    `k: 27.1 1/s`
+  "T": >-
+    `T: 0.232 s`
+  "a": >-
+    `a: 0.357 cm`
+  "y_t": >-
+    `y_t: 0.2*cos(27.1*t) + 0.295*sin(27.1*t)`

@@ -25,7 +25,7 @@ reasoning: >-
   through A (l/r2 = 4 and the rod's moment of inertia), c through C; y0 and ẏ0 fix the amplitude
   a = sqrt(y0² + (ẏ0/k)²).
 assumed:
-  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 scene:
   title: "8.5 variant 1"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

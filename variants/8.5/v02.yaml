@@ -23,7 +23,7 @@ reasoning: >-
   34.41 1/s, T = 0.1826 s. The radius r4 of the solid disk cancels (T4 = 3 m4 v_C²/4 whatever r4);
   m1, m2, m4, m6 enter A, l enters A through l/r2 = 4 and C through G6/l, c enters C.
 assumed:
-  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 cancels:
   r4: "disk 4 is a solid homogeneous disk rolling without sliding: T4 = (3/4) m4 v_C^2 does not depend on its radius"
 scene:

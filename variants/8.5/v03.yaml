@@ -24,7 +24,7 @@ reasoning: >-
   c f_st·2r = G1 r removes G1. Then k = sqrt(8470.9/26) = 18.05 1/s, T = 0.3481 s. Every given
   enters: m1, m3, i_x in A, m6 and l in A and C, c in C.
 assumed:
-  r: {value: 12.5, unit: cm, why: "radius of the step of block 3 carrying load 1; r = l/4 as in the worked example (phi = 4y/l)"}
+  r: {value: 12.5, unit: cm, why: "radius of the step of block 3 carrying load 1; r = l/4 as in the worked example (phi = 4y/l)", changes_answer: true}
 scene:
   title: "8.5 variant 3"
   parameters: {m1: kg, m345: kg, m6: kg, l: m, c: N/m, r: m, ix: m}

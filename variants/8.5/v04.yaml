@@ -24,8 +24,8 @@ reasoning: >-
   equation 4c f_st = G1 removes G1. Then k = sqrt(57862/84.67) = 26.14 1/s, T = 0.2403 s. Every
   given enters: m1, m2, m4, m6 in A, l in A (l/r2) and C (G6/l), c in C; r4 cancels.
 assumed:
-  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
-  r4: {value: 10, unit: cm, why: "solid rolling disk: its radius cancels (drawn size only)"}
+  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
+  r4: {value: 10, unit: cm, why: "solid rolling disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.5 variant 4"
   parameters: {m1: kg, m2: kg, m345: kg, m6: kg, l: m, c: N/m, r2: m, r4: m}

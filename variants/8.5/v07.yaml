@@ -24,7 +24,7 @@ reasoning: >-
   removes them). Then k = sqrt(16000/6) = 51.64 1/s, T = 0.1217 s. Every given enters: m1, m4, m6 in
   A, c in C.
 assumed:
-  r4: {value: 10, unit: cm, why: "solid movable block: its radius cancels (drawn size only)"}
+  r4: {value: 10, unit: cm, why: "solid movable block: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.5 variant 7"
   parameters: {m1: kg, m345: kg, m6: kg, c: N/m, r4: m}

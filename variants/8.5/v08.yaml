@@ -21,8 +21,8 @@ reasoning: >-
   linear in y and is removed by the static equation c f_st = G1; the disk moves horizontally).
   Then k = sqrt(4000/5.5) = 26.97 1/s, T = 0.2330 s. Every given enters: m1, m2, m4 in A, c in C.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)"}
-  r4: {value: 10, unit: cm, why: "solid rolling disk: its radius cancels (drawn size only)"}
+  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)", changes_answer: false}
+  r4: {value: 10, unit: cm, why: "solid rolling disk: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.5 variant 8"
   parameters: {m1: kg, m2: kg, m345: kg, c: N/m, r2: m, r4: m}

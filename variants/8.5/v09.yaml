@@ -21,7 +21,7 @@ reasoning: >-
   + 392.4 = 61192 N/m; the static equation 4c f_st = G1 removes G1. Then k = sqrt(61192/18) =
   58.31 1/s, T = 0.1078 s. Every given enters: m1, m2, m6 in A, l in A (l/r2) and C (G6/l), c in C.
 assumed:
-  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 scene:
   title: "8.5 variant 9"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

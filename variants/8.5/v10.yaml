@@ -22,7 +22,7 @@ reasoning: >-
   k = sqrt(50808/18) = 53.13 1/s, T = 0.1183 s. Every given enters: m1, m2, m6 in A, l in A
   (l/r2) and C (G6/l), c in C.
 assumed:
-  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 15, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 scene:
   title: "8.5 variant 10"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

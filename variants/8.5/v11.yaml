@@ -23,7 +23,7 @@ reasoning: >-
   from above). Then k = sqrt(6000/5) = 34.64 1/s, T = 0.1814 s. Every given enters: m1, m2, m6 in
   A, c in C.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)"}
+  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.5 variant 11"
   parameters: {m1: kg, m2: kg, m6: kg, c: N/m, r2: m}

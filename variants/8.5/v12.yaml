@@ -23,7 +23,7 @@ reasoning: >-
   equation c f_st = G1 removes G1. Then k = sqrt(2029.4/3) = 26.01 1/s, T = 0.2416 s. Every given
   enters: m1, m2, m6 in A, m6 and l in C (the pendulum term), c in C.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)"}
+  r2: {value: 10, unit: cm, why: "solid disk on a fixed axis: its radius cancels (drawn size only)", changes_answer: false}
 scene:
   title: "8.5 variant 12"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

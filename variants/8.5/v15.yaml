@@ -23,7 +23,7 @@ reasoning: >-
   the static equation 2c f_st = G1 removes G1. Then k = sqrt(8392.4/17.67) = 21.80 1/s,
   T = 0.2883 s. Every given enters: m1, m3 and i_x in A, m6 and l in A and C, c in C.
 assumed:
-  r: {value: 10, unit: cm, why: "radius of the hub of block 3 carrying load 1; r = l/4 as in the worked example (phi = 4y/l)"}
+  r: {value: 10, unit: cm, why: "radius of the hub of block 3 carrying load 1; r = l/4 as in the worked example (phi = 4y/l)", changes_answer: true}
 scene:
   title: "8.5 variant 15"
   parameters: {m1: kg, m345: kg, m6: kg, l: m, c: N/m, r: m, ix: m}

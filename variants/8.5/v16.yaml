@@ -23,8 +23,8 @@ reasoning: >-
   to second order. k = sqrt(3200/6.5) = 22.19 1/s, T = 2π/k = 0.2832 s. Every given enters: m1, m2,
   m4 through A, c through C; y0 and ẏ0 fix the amplitude a = sqrt(y0² + (ẏ0/k)²) = 0.4039 cm.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)"}
-  r4: {value: 8, unit: cm, why: "solid disk 4 (the row gives no r4): its radius cancels"}
+  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)", changes_answer: false}
+  r4: {value: 8, unit: cm, why: "solid disk 4 (the row gives no r4): its radius cancels", changes_answer: false}
 cancels:
   r2: "a solid disk pulley: ω2 = ẏ/r2 and J2 = m2 r2²/2 give T2 = m2 ẏ²/4"
   r4: "a solid disk rolling: T4 = (3/4) m4 v_C², whatever its radius"

@@ -24,7 +24,7 @@ reasoning: >-
   Every given enters: m1, m2, m6 through A, c through C; y0 = 0 and ẏ0 = 5 cm/s give a = ẏ0/k
   = 0.1826 cm.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk 2 (and rod 6 = its diameter): the radius cancels"}
+  r2: {value: 10, unit: cm, why: "solid disk 2 (and rod 6 = its diameter): the radius cancels", changes_answer: false}
 cancels:
   r2: "ω = ẏ/r2 with J2 = m2 r2²/2 and J6 = m6 (2 r2)²/12: T = (m1 + m2/2 + m6/3) ẏ²/2"
 scene:

@@ -22,8 +22,8 @@ reasoning: >-
   first-order weights clears the linear terms of Π. k = sqrt(1000/2.375) = 20.52 1/s, T = 0.3062 s.
   Every given enters: m1, m2, m4 through A, c through C; y0 = 0, ẏ0 = 6 cm/s give a = ẏ0/k = 0.2924 cm.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)"}
-  r4: {value: 6, unit: cm, why: "solid disk 4 (the row gives no r4): its radius cancels"}
+  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)", changes_answer: false}
+  r4: {value: 6, unit: cm, why: "solid disk 4 (the row gives no r4): its radius cancels", changes_answer: false}
 cancels:
   r2: "a solid disk pulley: T2 = m2 ẏ²/4 whatever r2"
   r4: "a solid disk block: v_C = ẏ/2, ω4 = v_C/r4, T4 = (3/8) m4 ẏ², whatever r4"

@@ -23,7 +23,7 @@ reasoning: >-
   = 33.09 1/s, T = 0.1899 s. Every given enters: m1, m2, m6 through A, l through the rod's inertia
   and the pendulum term, c through C; y0 = 0.1 cm and ẏ0 = 0 give a = 0.1 cm.
 assumed:
-  r2: {value: 10, unit: cm, why: "r2 = l/2: the rod's middle K moves with the load (λ = y)"}
+  r2: {value: 10, unit: cm, why: "r2 = l/2: the rod's middle K moves with the load (λ = y)", changes_answer: true}
 scene:
   title: "8.5 variant 19"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

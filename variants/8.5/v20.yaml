@@ -23,7 +23,7 @@ reasoning: >-
   T = 0.5363 s. Every given enters: m1, m2, m6 through A, l through the rod's inertia and the
   pendulum term, c through C; y0 = 0.4 cm, ẏ0 = 7 cm/s give a = sqrt(y0² + (ẏ0/k)²) = 0.7190 cm.
 assumed:
-  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 12.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 scene:
   title: "8.5 variant 20"
   parameters: {m1: kg, m2: kg, m6: kg, l: m, c: N/m, r2: m}

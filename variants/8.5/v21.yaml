@@ -22,7 +22,7 @@ reasoning: >-
   order. k = sqrt(3200/12) = 16.33 1/s, T = 0.3848 s. Every given enters: m1, m3, i_x, m6 through A,
   c through C; y0 = 0, ẏ0 = 8 cm/s give a = ẏ0/k = 0.4899 cm.
 assumed:
-  r: {value: 10, unit: cm, why: "hub radius of block 3 (i_x = 2r): only i_x/r enters, r cancels"}
+  r: {value: 10, unit: cm, why: "hub radius of block 3 (i_x = 2r): only i_x/r enters, r cancels", changes_answer: false}
 cancels:
   r: "ω3 = ẏ/r and J3 = m3 (2r)²: T3 = 4 m3 ẏ²/2 whatever r"
 scene:

@@ -23,8 +23,8 @@ reasoning: >-
   k = sqrt(4000/14) = 16.90 1/s, T = 0.3717 s. Every given enters: m1, m2, m5, i'_x through A,
   c through C; y0 = 0.1 cm and ẏ0 = 7 cm/s give a = sqrt(y0² + (ẏ0/k)²) = 0.4260 cm.
 assumed:
-  r: {value: 4, unit: cm, why: "shaft radius of disk 5 (i'_x = r√2): only i'_x/r enters, r cancels"}
-  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)"}
+  r: {value: 4, unit: cm, why: "shaft radius of disk 5 (i'_x = r√2): only i'_x/r enters, r cancels", changes_answer: false}
+  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)", changes_answer: false}
 cancels:
   r: "ω5 = ẏ/r and J5 = m5 (r√2)²: T5 = 3 m5 ẏ²/2 whatever r"
   r2: "a solid disk pulley: T2 = m2 ẏ²/4 whatever r2"

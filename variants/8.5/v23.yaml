@@ -24,7 +24,7 @@ reasoning: >-
   k = sqrt(3852.85/18) = 14.63 1/s, T = 0.4295 s. Every given enters A or C (r2 cancels); y0 = 0.3 cm,
   ẏ0 = 0 give a = 0.3 cm.
 assumed:
-  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)"}
+  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)", changes_answer: false}
 cancels:
   r2: "a solid disk pulley: T2 = m2 ẏ²/4 whatever r2"
 scene:

@@ -23,7 +23,7 @@ reasoning: >-
   k = sqrt(4000/12) = 18.26 1/s, T = 0.3441 s. Every given enters: m1, m5, i'_x, m6 through A,
   c through C; y0 = 0, ẏ0 = 6 cm/s give a = ẏ0/k = 0.3286 cm.
 assumed:
-  r: {value: 5, unit: cm, why: "hub radius of disk 5 (i'_x = r√3): only i'_x/r enters, r cancels"}
+  r: {value: 5, unit: cm, why: "hub radius of disk 5 (i'_x = r√3): only i'_x/r enters, r cancels", changes_answer: false}
 cancels:
   r: "ω5 = ẏ/r and J5 = m5 (r√3)²: T5 = 3 m5 ẏ²/2 whatever r"
 scene:

@@ -24,7 +24,7 @@ reasoning: >-
   enter A, l and c enter C; r4 cancels (a rolling solid disk: T4 = (3/4) m4 v_C²). y0 = 0.2 cm,
   ẏ0 = 5 cm/s give a = sqrt(y0² + (ẏ0/k)²) = 0.2314 cm.
 assumed:
-  r2: {value: 7.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l"}
+  r2: {value: 7.5, unit: cm, why: "r2 = l/4 as in the worked example (Fig. 119): phi = 4y/l", changes_answer: true}
 cancels:
   r4: "a solid disk rolling, driven at its top: v_C = v_B/2, T4 = (3/4) m4 v_C² whatever r4 (as in the worked example)"
 scene:

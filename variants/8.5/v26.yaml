@@ -19,7 +19,7 @@ reasoning: >-
   (f_st = 2.45 mm) removes G1 from Π. k = sqrt(4000/5) = 28.28 1/s, T = 0.2221 s. Every given
   enters: m1, m3, i_x through A, c through C; y0 = 0.3 cm, ẏ0 = 0 give a = 0.3 cm.
 assumed:
-  r: {value: 6, unit: cm, why: "hub radius of block 3 (i_x = r√2): only i_x/r enters, r cancels"}
+  r: {value: 6, unit: cm, why: "hub radius of block 3 (i_x = r√2): only i_x/r enters, r cancels", changes_answer: false}
 cancels:
   r: "ω3 = ẏ/r and J3 = m3 (r√2)²: T3 = 2 m3 ẏ²/2 whatever r"
 scene:

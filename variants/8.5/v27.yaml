@@ -23,8 +23,8 @@ reasoning: >-
   15.01 1/s, T = 0.4186 s. Every given enters: m1, m2, m5, i'_x through A, c through C; y0 = 0,
   ẏ0 = 6 cm/s give a = ẏ0/k = 0.3997 cm.
 assumed:
-  r: {value: 4, unit: cm, why: "shaft radius of disk 5 (i'_x = 3r/2): only i'_x/r enters, r cancels"}
-  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)"}
+  r: {value: 4, unit: cm, why: "shaft radius of disk 5 (i'_x = 3r/2): only i'_x/r enters, r cancels", changes_answer: false}
+  r2: {value: 10, unit: cm, why: "solid disk 2: its radius cancels (drawn size only)", changes_answer: false}
 cancels:
   r: "v5 = ẏ/2, ω5 = ẏ/(2r), J5 = m5 (3r/2)²: T5 = (13/16) m5 ẏ²/2 whatever r"
   r2: "a solid disk pulley: T2 = m2 ẏ²/4 whatever r2"

@@ -33,7 +33,7 @@ letters: {L: "length of thread 3", l0: "initial length of the hanging part of th
 check_values: {m: 1.0, r: 0.1, L: 2.0, l0: 0.5, P: 30.0, M: 1.0, b: 5.0, xdot20: 1.0}
 law_horizon: 1.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "α = 30° in the solution"}
+  alpha: {value: 30, unit: deg, why: "α = 30° in the solution", changes_answer: true}
 scene:
   title: "8.6 worked example (Fig. 123)"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, m5: kg, m6: kg, m7: kg, r: m, L: m, l0: m,

@@ -12,10 +12,15 @@ statement: >-
   homogeneous rods. The viscous resistance R = -b v acts on the relative velocity v of bodies
   1 and 2. Masses are multiples of m; keep every letter (m, r, g, P, M, f, b …) as a letter.
 answer_help: >-
-  Fill in the answer file next to this sheet. Write the equations as text, one per line (or
-  separated by ';'), with the coordinates as named on the sheet (x, xi, phi, phi1, phi2, x1,
-  x2) and primes for derivatives: x' is the velocity, x'' the acceleration, e.g.
-  "equations: 3*m*x'' + 2*m*xi'' = P - b*xi'; m*x'' + m*xi'' = -b*xi'". Any equivalent
-  system is right (scaled, combined, solved for the accelerations). Initial values are the
-  letters x0, xi0, xdot0 (ẋ0), xidot0 (ξ̇0), phidot10 (φ̇10). Write a law as an expression in t
-  (seconds) and the letters, in metres or radians, e.g. "x_t: P*t^2/(18*m) + xdot0*t".
+  Write the equations as text, one per line (or separated by `;`), in the coordinates of the sheet
+  with primes for derivatives: `{q1}'` is the velocity, `{q1}''` the acceleration. Any equivalent
+  system is right (scaled, combined, solved for the accelerations). Write a law as an expression
+  in t (seconds) and the letters, in metres or radians; the initial values are written as the
+  sheet names them.
+# One example per answer name (a pattern such as a* matches every name it fits); the sheet
+# prints those of the answers it asks for. {name} is the answer's name, {q1}, {q2} the coordinates.
+answer_examples:
+  "equations": >-
+    `equations: 3*m*{q1}'' + 2*m*{q2}'' = 0; m*{q1}'' + m*{q2}'' = m*g`
+  "*_t": >-
+    `{name}: g*t^2/6`

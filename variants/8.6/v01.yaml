@@ -30,7 +30,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1}
 law_horizon: 1.0
 assumed:
-  alpha: {value: 45, unit: deg, why: "inclination of the face of prism 2 (not given by the table)"}
+  alpha: {value: 45, unit: deg, why: "inclination of the face of prism 2 (not given by the table)", changes_answer: true}
 scene:
   title: "8.6 variant 1"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, alpha: deg}

@@ -32,7 +32,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.25, M: 5.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "2*r", why: "radius of wheel 2, larger than its radius of gyration r√2"}
+  R2: {value: "2*r", why: "radius of wheel 2, larger than its radius of gyration r√2", changes_answer: true}
 scene:
   title: "8.6 variant 3"
   parameters: {m1: kg, m2: kg, m3: kg, i2y: m, r: m, R2: m, M: N*m}

@@ -27,7 +27,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, b: 3.0, xdot0: 1.0}
 law_horizon: 2.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "inclination of the tube to the horizontal (not given by the table)"}
+  alpha: {value: 30, unit: deg, why: "inclination of the tube to the horizontal (not given by the table)", changes_answer: true}
 scene:
   title: "8.6 variant 4"
   parameters: {m1: kg, m2: kg, r: m, b: N*s/m, alpha: deg}

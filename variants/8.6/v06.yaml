@@ -27,7 +27,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M1: 2.0, M2: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "3*r", why: "radius of central gear 2, larger than its radius of gyration 2r"}
+  R2: {value: "3*r", why: "radius of central gear 2, larger than its radius of gyration 2r", changes_answer: true}
 scene:
   title: "8.6 variant 6"
   parameters: {m1: kg, m2: kg, m3: kg, i2y: m, r: m, R2: m, M1: N*m, M2: N*m}

@@ -26,7 +26,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M1: 2.0, M2: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "2*r", why: "radius of central gear 2 (the table gives none)"}
+  R2: {value: "2*r", why: "radius of central gear 2 (the table gives none)", changes_answer: true}
 scene:
   title: "8.6 variant 9"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, R2: m, M1: N*m, M2: N*m}

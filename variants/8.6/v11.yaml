@@ -30,9 +30,9 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M1: 2.0, M2: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "5*r", why: "radius of gear 2 (the figure is lost); i2y = 4r < R2"}
-  R3: {value: "2*r", why: "radius of satellite 3 (i3y = r√2 < R3: as a solid disk of radius 2r)"}
-  R4: {value: "2*r", why: "radius of satellite 4, the same as 3 so that both mesh with gear 2 on the cage's arms"}
+  R2: {value: "5*r", why: "radius of gear 2 (the figure is lost); i2y = 4r < R2", changes_answer: true}
+  R3: {value: "2*r", why: "radius of satellite 3 (i3y = r√2 < R3: as a solid disk of radius 2r)", changes_answer: true}
+  R4: {value: "2*r", why: "radius of satellite 4, the same as 3 so that both mesh with gear 2 on the cage's arms", changes_answer: true}
 scene:
   title: "8.6 variant 11"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, i2y: m, i3y: m, r: m, R2: m, R3: m, R4: m,

@@ -30,7 +30,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, b: 2.0, xidot0: 1.0}
 law_horizon: 1.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "the groove's inclination (the figure is lost)"}
+  alpha: {value: 30, unit: deg, why: "the groove's inclination (the figure is lost)", changes_answer: true}
 scene:
   title: "8.6 variant 13"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, b: N*s/m, alpha: deg}

@@ -31,7 +31,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M: 2.0, xidot0: 1.0}
 law_horizon: 1.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "the inclination of the prism's face (the figure is lost)"}
+  alpha: {value: 30, unit: deg, why: "the inclination of the prism's face (the figure is lost)", changes_answer: true}
 scene:
   title: "8.6 variant 14"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, M: N*m, alpha: deg}

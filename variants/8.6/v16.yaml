@@ -31,8 +31,8 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M: 10.0, xdot0: 0.5}
 law_horizon: 1.0
 assumed:
-  R2: {value: "3*r", why: "the toothed rim of wheel 2 (the figure is lost); i2y = 2r < R2"}
-  R3: {value: "r", why: "radius of the satellite 3"}
+  R2: {value: "3*r", why: "the toothed rim of wheel 2 (the figure is lost); i2y = 2r < R2", changes_answer: true}
+  R3: {value: "r", why: "radius of the satellite 3", changes_answer: true}
 scene:
   title: "8.6 variant 16"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, i2y: m, r: m, R2: m, R3: m, M: N*m}

@@ -29,7 +29,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, P: 30.0, b: 3.0, xi0: 0.2}
 law_horizon: 1.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "the inclination of the prism's face (the figure is lost)"}
+  alpha: {value: 30, unit: deg, why: "the inclination of the prism's face (the figure is lost)", changes_answer: true}
 scene:
   title: "8.6 variant 17"
   parameters: {m1: kg, m2: kg, r: m, P: N, b: N*s/m, alpha: deg}

@@ -29,7 +29,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, f: 0.1, xdot0: 1.0}
 law_horizon: 1.0
 assumed:
-  R3: {value: "2*r", why: "the large drum of step pulley 3 (the figure is lost); i3y = r√2 < R3"}
+  R3: {value: "2*r", why: "the large drum of step pulley 3 (the figure is lost); i3y = r√2 < R3", changes_answer: true}
 scene:
   title: "8.6 variant 19"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, i3y: m, r: m, R3: m, f: ""}

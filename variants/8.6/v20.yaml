@@ -30,9 +30,9 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M1: 2.0, M2: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "2*r", why: "radius of the sun gear 2 (the figure is lost)"}
-  R3: {value: "r", why: "radius of the satellite 3"}
-  R4: {value: "4*r", why: "the ring's internal teeth reach the satellite: R4 = R2 + 2 R3 = 4r"}
+  R2: {value: "2*r", why: "radius of the sun gear 2 (the figure is lost)", changes_answer: true}
+  R3: {value: "r", why: "radius of the satellite 3", changes_answer: true}
+  R4: {value: "4*r", why: "the ring's internal teeth reach the satellite: R4 = R2 + 2 R3 = 4r", changes_answer: true}
 scene:
   title: "8.6 variant 20"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R2: m, R3: m, R4: m, M1: N*m, M2: N*m}

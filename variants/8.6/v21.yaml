@@ -28,7 +28,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, xdot0: 0.5}
 law_horizon: 1.0
 assumed:
-  R3: {value: "2*r", why: "the large step of block 3 (i3y = r√2 lies between its steps r and 2r)"}
+  R3: {value: "2*r", why: "the large step of block 3 (i3y = r√2 lies between its steps r and 2r)", changes_answer: true}
 scene:
   title: "8.6 variant 21"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, m5: kg, i3y: m, r: m, R3: m}

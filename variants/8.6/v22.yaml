@@ -29,7 +29,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M1: 2.0, M2: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "2*r", why: "the central wheel's radius (the figure is lost): twice the satellites' r"}
+  R2: {value: "2*r", why: "the central wheel's radius (the figure is lost): twice the satellites' r", changes_answer: true}
 scene:
   title: "8.6 variant 22"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, r: m, R2: m, M1: N*m, M2: N*m}

@@ -27,7 +27,7 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, P: 20.0, b: 3.0, xi0: 0.2}
 law_horizon: 2.0
 assumed:
-  alpha: {value: 30, unit: deg, why: "the tube's drawn inclination (the figure is lost)"}
+  alpha: {value: 30, unit: deg, why: "the tube's drawn inclination (the figure is lost)", changes_answer: true}
 scene:
   title: "8.6 variant 24"
   parameters: {m1: kg, m2: kg, m3: kg, r: m, P: N, b: N*s/m, alpha: deg}

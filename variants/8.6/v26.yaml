@@ -28,8 +28,8 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M: 1.0, xidot0: 1.0}
 law_horizon: 1.0
 assumed:
-  R3: {value: "2*r", why: "the large step of block 3 (the figure is lost); the small step is r"}
-  alpha: {value: 30, unit: deg, why: "the face's drawn inclination (the figure is lost)"}
+  R3: {value: "2*r", why: "the large step of block 3 (the figure is lost); the small step is r", changes_answer: true}
+  alpha: {value: 30, unit: deg, why: "the face's drawn inclination (the figure is lost)", changes_answer: true}
 scene:
   title: "8.6 variant 26"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, i3y: m, r: m, R3: m, M: N*m, alpha: deg}

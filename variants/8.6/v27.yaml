@@ -29,8 +29,8 @@ reasoning: >-
 check_values: {m: 1.0, r: 0.1, M: 1.0}
 law_horizon: 1.0
 assumed:
-  R2: {value: "2*r", why: "the large step of block 2 (i2y = r√2 lies between its steps r and 2r)"}
-  R3: {value: "2*r", why: "the radius of wheel 3 (i3y = r√3 < 2r)"}
+  R2: {value: "2*r", why: "the large step of block 2 (i2y = r√2 lies between its steps r and 2r)", changes_answer: true}
+  R3: {value: "2*r", why: "the radius of wheel 3 (i3y = r√3 < 2r)", changes_answer: true}
 scene:
   title: "8.6 variant 27"
   parameters: {m1: kg, m2: kg, m3: kg, m4: kg, m5: kg, i2y: m, i3y: m, r: m, R2: m, R3: m, M: N*m}

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from dynagrade.models import AnswerKey, AskedRow, DataRow, SheetData
 from dynagrade.tasks.common import TaskText
+from dynagrade.tasks.sheet_text import ASSUMED_NOTE, answer_help
 from dynagrade.tasks.t81.scene import PATH, QUANTITIES, Scene
 
 
@@ -19,8 +20,9 @@ class Task81:
         from dynagrade.tasks.t81.solver import VARIANTS_DIR
 
         self.directory = directory or VARIANTS_DIR
-        text = TaskText.load(self.directory)
-        self.title, self.statement, self.answer_help = text.title, text.statement, text.answer_help
+        self.text = TaskText.load(self.directory)
+        self.title, self.statement = self.text.title, self.text.statement
+        self.answer_help = self.text.answer_help
 
     def variant_ids(self) -> list[str]:
         """Return the variants on disk, in table order (``example`` last)."""
@@ -62,23 +64,31 @@ class Task81:
         return draw(solve(scene, "closed"))
 
     def sheet_data(self, scene: Scene) -> SheetData:  # type: ignore[override]
-        """Return what the sheet shows for the scene."""
+        """Return what the sheet shows: the row, the scheme's values (assumed), what to find.
+
+        The row's OCR corrections go to the key's notes; an unknown the row names without
+        asking for it (``P ≠ 0``) is not a given.
+        """
         v, s = scene.variant, scene.scheme
         data = tuple(
-            DataRow(symbol=QUANTITIES[n].label, text=_shown(n, raw), note=v.corrections.get(n, ""))
-            for n, raw in v.given.items()
+            DataRow(symbol=QUANTITIES[n].label, text=_shown(raw)) for n, raw in v.given.items()
         ) + tuple(
-            DataRow(symbol=QUANTITIES[n].label, text=f"{raw} (fixed by the scheme)")
+            DataRow(symbol=QUANTITIES[n].label, text=_shown(raw), note=ASSUMED_NOTE)
             for n, raw in s.fixed.items() if n not in v.given
-        ) + tuple(
-            DataRow(symbol=QUANTITIES[n].label, text="≠ 0 (unknown)") for n in v.nonzero
-        ) + tuple(DataRow(symbol="relation", text=r) for r in v.relations)  # fmt: skip
+        ) + tuple(DataRow(symbol="", text=r) for r in v.relations)  # fmt: skip
+        unknown = tuple(f"{QUANTITIES[n].label} != 0 is not given" for n in v.nonzero)
+        notes = tuple(f"{QUANTITIES[n].label}: {note}" for n, note in v.corrections.items())
+        notes += tuple(
+            f"{QUANTITIES[n].label} = {raw}: fixed by scheme {s.id} (the figure is lost)"
+            for n, raw in s.fixed.items() if n not in v.given
+        )  # fmt: skip
         asked = tuple(_asked(n) for n in v.determine)
         return SheetData(
             task=self.id, task_title=self.title, variant=v.variant, statement=self.statement,
             scheme_title=f"Scheme {s.id}: {s.title}", picture=s.picture,
-            figure_svg=self.figure(scene), data=data, asked=asked,
-            assumptions=s.assumptions, answer_help=self.answer_help,
+            figure_svg=self.figure(scene), data=data, asked=asked, assumptions=s.assumptions,
+            answer_help=answer_help(self.text.answer_help, self.text.answer_examples, v.determine),
+            unknown=unknown, key_notes=notes,
         )  # fmt: skip
 
     def check(self, scene: Scene) -> list:  # type: ignore[override]
@@ -95,9 +105,8 @@ def _load(path: Path) -> Scene:
     return load_scene(path)
 
 
-def _shown(name: str, raw: object) -> str:
-    text = str(raw).replace(" deg", "°").replace("sqrt", "√")
-    return text
+def _shown(raw: object) -> str:
+    return str(raw).replace(" deg", "°")
 
 
 def _asked(name: str) -> AskedRow:

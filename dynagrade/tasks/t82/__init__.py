@@ -14,6 +14,7 @@ from dynagrade.models import (
     SheetData,
     Tolerance,
 )
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
 from dynagrade.tasks.t82.scene import VARIANTS_DIR, load_variant, table
 
@@ -92,16 +93,16 @@ class Task82(EngineTask):
             if name.startswith("m"):
                 text = "m" if raw == "1" else f"{raw} m"
             symbol = {"alpha": "α", "beta": "β", "delta": "δ"}.get(name, name)
-            data.append(DataRow(symbol=symbol, text=text.replace("pi", "π").replace(" °", "°")))
-        for name, a in variant.assumed.items():
-            data.append(
-                DataRow(symbol=name, text=f"{a.value} {a.unit}".strip(), note=f"assumed: {a.why}")
-            )
+            data.append(DataRow(symbol=symbol, text=text.replace(" °", "°")))
+        assumed, notes = assumed_rows(variant.assumed)
+        data += assumed
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
             data=tuple(data), asked=tuple(AskedRow(name=n, symbol=s, meaning=m, unit=u) for n, (s, m, u) in ASKED.items()),
-            assumptions=variant.assumptions, answer_help=self.answer_help,
+            assumptions=variant.assumptions,
+            answer_help=answer_help(self.text.answer_help, self.text.answer_examples, list(ASKED)),
+            key_notes=tuple(notes),
         )  # fmt: skip
 
 

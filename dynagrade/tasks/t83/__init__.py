@@ -55,6 +55,7 @@ from dynagrade.tasks.common import (
     resolve,
     scene_digest,
 )
+from dynagrade.tasks.sheet_text import ASSUMED_NOTE, answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Assumed
 
@@ -285,22 +286,19 @@ class Task83(EngineTask):
         variant, _ = _model(scene)
         row = table(scene.parent)[variant.variant]
         data = [DataRow(symbol=k, text=f"{_number(v)} cm") for k, v in row.dimensions.items()]
-        data += [DataRow(symbol=k, text=_dot(v), note="as the table gives it")
-                 for k, v in row.relations.items()]  # fmt: skip
+        data += [DataRow(symbol=k, text=v) for k, v in row.relations.items()]
         data += [DataRow(symbol=k, text=f"{v}°") for k, v in row.angles.items()]
         data += [DataRow(symbol=n, text=f"{_number(getattr(row, n))} {_dot(UNITS[n])}")
                  for n in FORCES if getattr(row, n) is not None]  # fmt: skip
-        for name, a in variant.assumed.items():
-            value = _number(a.value) if isinstance(a.value, (int, float)) else _dot(a.value)
-            text = f"{value} {_dot(a.unit)}".strip()
-            data.append(DataRow(symbol=name, text=text, note=f"assumed: {a.why}"))
-        plane = ("vertical plane: the weights do work" if row.vertical
-                 else "horizontal plane: the weights do no work")  # fmt: skip
-        data.append(DataRow(symbol="plane", text=plane))
+        assumed, notes = assumed_rows(variant.assumed)
+        data += assumed
+        plane = ("The mechanism lies in a vertical plane: the weights do work." if row.vertical
+                 else "The mechanism lies in a horizontal plane: the weights do no work.")  # fmt: skip
+        data.append(DataRow(symbol="", text=plane))
         state = spring_state(variant)
         if state is not None and row.determine != "h":
-            data.append(DataRow(symbol="spring", text=f"{state} by h",
-                                note="the table's note" if row.spring else "assumed"))  # fmt: skip
+            data.append(DataRow(symbol="", text=f"The spring is {state} by h.",
+                                note="" if row.spring else ASSUMED_NOTE))  # fmt: skip
         asked = (AskedRow(name=row.determine, symbol=row.determine, meaning=meaning(row, variant),
                           unit=UNITS[row.determine]),)  # fmt: skip
         return SheetData(
@@ -308,7 +306,9 @@ class Task83(EngineTask):
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
             data=tuple(data), asked=asked,
             assumptions=tuple(f"Configuration: {c}" for c in variant.configuration) + variant.assumptions,
-            answer_help=self.answer_help,
+            answer_help=answer_help(self.text.answer_help, self.text.answer_examples,
+                                    [row.determine]),
+            key_notes=tuple(notes),
         )  # fmt: skip
 
 

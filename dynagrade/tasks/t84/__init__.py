@@ -17,6 +17,7 @@ from dynagrade.models import (
     Tolerance,
 )
 from dynagrade.scene.model import Model, thread_misalignments
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
@@ -92,10 +93,8 @@ class Task84(EngineTask):
                 data.append(DataRow(symbol=label, text=str(getattr(row, col))))
         if row.P is not None:
             data.append(DataRow(symbol="P", text=f"{row.P} G"))
-        for name, a in variant.assumed.items():
-            data.append(
-                DataRow(symbol=name, text=f"{a.value} {a.unit}".strip(), note=f"assumed: {a.why}")
-            )
+        assumed, notes = assumed_rows(variant.assumed)
+        data += assumed
         result = solve(scene)
         asked = tuple(
             AskedRow(name=n, symbol=n, meaning=("acceleration of weight " + n[1:]) if n.startswith("a")
@@ -105,7 +104,10 @@ class Task84(EngineTask):
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
-            data=tuple(data), asked=asked, assumptions=variant.assumptions, answer_help=self.answer_help,
+            data=tuple(data), asked=asked, assumptions=variant.assumptions,
+            answer_help=answer_help(self.text.answer_help, self.text.answer_examples,
+                                    [a.name for a in asked]),
+            key_notes=tuple(notes),
         )  # fmt: skip
 
 

@@ -34,6 +34,7 @@ from dynagrade.scene.vibration import (
     simulated_frequency,
     small_vibrations,
 )
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
@@ -185,10 +186,8 @@ class Task85(EngineTask):
         data = [DataRow(symbol=labels.get(n, n), text=f"{getattr(row, n)} {units.get(n, '')}".strip())
                 for n in ("l", "ix", "ix_prime", "r4", "m1", "m2", "m345", "m6", "c", "y0", "ydot0")
                 if getattr(row, n) is not None]  # fmt: skip
-        for name, a in variant.assumed.items():
-            data.append(
-                DataRow(symbol=name, text=f"{a.value} {a.unit}".strip(), note=f"assumed: {a.why}")
-            )
+        assumed, notes = assumed_rows(variant.assumed)
+        data += assumed
         asked = (
             AskedRow(
                 name="k", symbol="k", meaning="circular frequency of small vibrations", unit="1/s"
@@ -202,7 +201,10 @@ class Task85(EngineTask):
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
-            data=tuple(data), asked=asked, assumptions=variant.assumptions, answer_help=self.answer_help,
+            data=tuple(data), asked=asked, assumptions=variant.assumptions,
+            answer_help=answer_help(self.text.answer_help, self.text.answer_examples,
+                                    [a.name for a in asked]),
+            key_notes=tuple(notes),
         )  # fmt: skip
 
 

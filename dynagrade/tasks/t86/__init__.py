@@ -11,9 +11,10 @@ from pathlib import Path
 from typing import Any
 
 from dynagrade.models import AnswerKey, AskedRow, DataRow, DerivationStep, SheetData
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.t86.check import check_file
-from dynagrade.tasks.t86.scene import VARIANTS_DIR, Row, model_of, table
+from dynagrade.tasks.t86.scene import INITIAL_NAMES, VARIANTS_DIR, Row, model_of, table
 from dynagrade.tasks.t86.solver import answers, solve
 
 SYMBOL_OF = {"xi": "ξ", "phi": "φ", "phi1": "φ1", "phi2": "φ2"}
@@ -51,7 +52,11 @@ class Task86(EngineTask):
         )  # fmt: skip
 
     def sheet_data(self, scene: Path) -> SheetData:  # type: ignore[override]
-        """Return what the sheet shows: the row, the coordinates, assumptions, what to find."""
+        """Return what the sheet shows: the row, the coordinates, assumptions, what to find.
+
+        Symbols are the table's (φ1, ξ̇0); the names a student types for them (``phi1``,
+        ``xidot0``) are given where the sheet asks for laws.
+        """
         sol = solve(scene)
         row, variant = sol.row, sol.variant
         data = []
@@ -62,46 +67,65 @@ class Task86(EngineTask):
         for n in ("i2y", "i3y"):
             if getattr(row, n) is not None:
                 data.append(DataRow(symbol=n, text=getattr(row, n)))
-        for n, label in (("P", "forces"), ("M", "moments")):
+        for n, label in (("P", "Constant forces"), ("M", "Couples")):
             if getattr(row, n):
-                data.append(DataRow(symbol=label, text=", ".join(getattr(row, n))))
-        for n, label, note in (("f", "friction coefficient", "sliding friction f N"),
-                               ("b", "viscosity", "R = −b v, v relative to body 2")):  # fmt: skip
-            cell = getattr(row, n)
-            if cell == "0":
-                data.append(DataRow(symbol=label, text="0", note="the table gives none"))
-            elif cell is not None:
-                data.append(DataRow(symbol=label, text=cell, note=note))
-        (a, b), (c, d) = row.initial()
+                data.append(DataRow(symbol="", text=f"{label}: {', '.join(getattr(row, n))}"))
+        if row.f == "0":
+            data.append(DataRow(symbol="", text="No sliding friction (the table gives none)."))
+        elif row.f is not None:
+            data.append(DataRow(symbol="", text=f"Coefficient of sliding friction: {row.f}"))
+        if row.b == "0":
+            data.append(DataRow(symbol="", text="No viscous resistance (the table gives none)."))
+        elif row.b is not None:
+            data.append(DataRow(symbol="", text=f"Viscous resistance R = −{row.b} v "
+                                "(v relative to body 2)"))  # fmt: skip
         q1, q2 = row.coordinates()
-        data.append(DataRow(symbol="q1, q2", text=f"{q1}, {q2}", note=f"table: {row.q1}, {row.q2}"))
-        data.append(DataRow(symbol="initial", text=f"{q1}(0) = {a}, {q2}(0) = {b}, "
-                            f"{q1}'(0) = {c}, {q2}'(0) = {d}"))  # fmt: skip
+        data.append(DataRow(symbol="", text=f"Generalized coordinates: q1 = {row.q1}, q2 = {row.q2}"))
+        (a, b), (c, d) = ((_table_letter(x) for x in pair) for pair in row.initial())
+        data.append(DataRow(symbol="", text=f"Initial conditions: {row.q1}(0) = {a}, "
+                            f"{row.q2}(0) = {b}, {_dot(row.q1)}(0) = {c}, {_dot(row.q2)}(0) = {d}"))  # fmt: skip
         for name, meaning in variant.letters.items():
-            data.append(DataRow(symbol=name, text=name, note=meaning))
-        for name, assumed in variant.assumed.items():
-            text = f"{assumed.value}{'°' if assumed.unit == 'deg' else ''}"
-            data.append(DataRow(symbol=name, text=text, note=f"assumed: {assumed.why}"))
+            data.append(DataRow(symbol="", text=f"{name}: {meaning}"))
+        assumed, notes = assumed_rows(variant.assumed)
+        data += assumed
         assumptions = list(variant.assumptions)
         if sol.direction is not None:
             assumptions.append("Friction: write it for the sense of sliding at the start (the "
                                "equations hold while that sense lasts).")  # fmt: skip
-        asked = [AskedRow(name="equations", symbol="equations",
-                          meaning=f"the differential equations of motion in {q1}, {q2}", unit="")]  # fmt: skip
+        asked = [AskedRow(name="equations", symbol="",
+                          meaning=f"the differential equations of motion in {row.q1}, {row.q2}",
+                          unit="")]  # fmt: skip
+        help_text = self.text.answer_help
         if sol.laws is not None:
-            for q in (q1, q2):
-                asked.append(AskedRow(name=f"{q}_t", symbol=f"{SYMBOL_OF.get(q, q)}(t)",
-                                      meaning=f"the law of motion {q}(t), t in s",
+            for q, shown in ((q1, row.q1), (q2, row.q2)):
+                asked.append(AskedRow(name=f"{q}_t", symbol=f"{shown}(t)",
+                                      meaning="the law of motion, t in s",
                                       unit="rad" if q.startswith("phi") else "m"))  # fmt: skip
+            typed = [f"`{x}` for {_table_letter(x)}" for pair in row.initial() for x in pair
+                     if x != "0" and _table_letter(x) != x]  # fmt: skip
+            if typed:
+                help_text += " Type the initial values as " + ", ".join(typed) + "."
         else:
             assumptions.append(f"The equations do not integrate in closed form ({sol.why_no_laws}): "
                                "only the equations are graded.")  # fmt: skip
+        names = [a.name for a in asked]
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
             data=tuple(data), asked=tuple(asked), assumptions=tuple(assumptions),
-            answer_help=self.answer_help,
+            answer_help=answer_help(help_text, self.text.answer_examples, names, q1=q1, q2=q2),
+            key_notes=tuple(notes),
         )  # fmt: skip
+
+
+def _table_letter(typed: str) -> str:
+    """Return the table's symbol of an initial value's typed letter (``xidot0`` → ``ξ̇0``)."""
+    return {v: k for k, v in INITIAL_NAMES.items()}.get(typed, typed)
+
+
+def _dot(symbol: str) -> str:
+    """Put a dot over a coordinate's letter: ``x1`` → ``ẋ1``, ``φ`` → ``φ̇``."""
+    return symbol[0] + "\u0307" + symbol[1:]
 
 
 TASK = Task86(VARIANTS_DIR, SceneHooks(model_of, table, _values, check_file))

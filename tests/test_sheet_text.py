@@ -1,0 +1,220 @@
+"""Every bundled sheet reads as a textbook problem: no code notation, no transcription notes.
+
+Renders the sheet of every variant of every task in HTML and Markdown (the figure is stubbed:
+its SVG is the figure tests' business and costs most of the time) and checks the text a student
+reads, i.e. everything outside ``<code>``/``<pre>`` and Markdown code spans, which show what
+the student types into the answer file.
+"""
+
+from __future__ import annotations
+
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import pytest
+import yaml
+
+from dynagrade.generate import Student, answer_template
+from dynagrade.models import SheetData
+from dynagrade.sheets import key_entry, key_rows, render_key, render_sheet, textbook
+from dynagrade.tasks.registry import VARIANTS_ROOT, tasks
+from dynagrade.tasks.sheet_text import ASSUMED_NOTE, value_text
+
+STUB_SVG = '<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10" viewBox="0 0 10 10"/>'
+STUDENT = Student("2023-017", "Anna Petrova", None)
+ANSWER_FILE = "answers/{task}/2023-017.yaml"
+
+FORBIDDEN = {
+    "power as code": r"\*\*|\^\d|\^\(",
+    "product as code": r"[\w)]\s*\*\s*[\w(]",
+    "sqrt(": r"sqrt\(",
+    "subscript as code": r"[A-Za-zα-ω]_\{?[A-Za-z0-9]",
+    "m/s^2": r"m/s\^2",
+    "spelled-out Greek": r"(?<![A-Za-z])(alpha|beta|gamma|delta|phi|psi|xi|tau|omega)\d*(?![A-Za-z])",
+    "unit deg": r"\d\s*deg\b",
+    "transcription note": r"printed '|\bOCR\b|decimal comma",
+    "unknown as a given": r"≠ 0 \(unknown\)",
+    "key = value: text": r"\b(relation|plane|spring|initial|forces|moments|viscosity) = ",
+    "next to this sheet": r"next to this sheet",
+    "≠ spelled !=": r"!=",
+}
+
+
+@dataclass(frozen=True)
+class Rendered:
+    task: str
+    variant: str
+    data: SheetData
+    html: str
+    md: str
+
+
+def _render_all() -> Iterator[Rendered]:
+    with pytest.MonkeyPatch.context() as mp:
+        for task_id, task in tasks().items():
+            mp.setattr(task, "figure", lambda scene: STUB_SVG)
+            for variant in task.variant_ids():
+                data = task.sheet_data(task.load(variant))
+                template = answer_template(data, STUDENT)
+                html, md = (
+                    render_sheet(data, student_id=STUDENT.id, student_name=STUDENT.name,
+                                 answer_template=template, fmt=fmt, figure_file="f.svg",
+                                 answer_file=ANSWER_FILE.format(task=task_id))  # fmt: skip
+                    for fmt in ("html", "md")
+                )
+                yield Rendered(task_id, variant, data, html, md)
+
+
+@pytest.fixture(scope="module")
+def sheets() -> list[Rendered]:
+    return list(_render_all())
+
+
+def prose_html(html: str) -> str:
+    """The text a student reads on the HTML sheet (tags, style, code and the template gone)."""
+    body = html.split("</style>", 1)[1]
+    body = re.sub(r"<(pre|code|svg)\b.*?</\1>", " ", body, flags=re.S)
+    return re.sub(r"<[^>]+>", "", body)
+
+
+def prose_md(md: str) -> str:
+    """The text a student reads on the Markdown sheet (fences and code spans gone)."""
+    text = re.sub(r"^(`{3,})text\n.*?^\1$", " ", md, flags=re.S | re.M)
+    text = re.sub(r"(`+)(?!`).*?(?<!`)\1(?!`)", " ", text, flags=re.S)
+    text = re.sub(r"\]\([^)]*\)", "]", text)  # the figure's file name
+    text = re.sub(r"(?<!\\)\*", "", text)  # the template's own emphasis
+    return re.sub(r"\\(.)", r"\1", text)  # a Markdown escape is not what the reader sees
+
+
+def test_all_variants_are_rendered(sheets: list[Rendered]) -> None:
+    assert len(sheets) == 186
+    assert {s.task for s in sheets} == {"8.1", "8.2", "8.3", "8.4", "8.5", "8.6"}
+
+
+@pytest.mark.parametrize("name", sorted(FORBIDDEN))
+def test_no_code_notation_or_transcription_notes(sheets: list[Rendered], name: str) -> None:
+    pattern = re.compile(FORBIDDEN[name])
+    bad = []
+    for s in sheets:
+        for fmt, text in (("html", prose_html(s.html)), ("md", prose_md(s.md))):
+            m = pattern.search(text)
+            if m:
+                around = text[max(0, m.start() - 40) : m.end() + 40].replace("\n", " ")
+                bad.append(f"{s.task} v{s.variant} ({fmt}): …{around}…")
+    assert not bad, "\n".join(bad[:15])
+
+
+def test_markdown_has_no_html_entities(sheets: list[Rendered]) -> None:
+    bad = [f"{s.task} v{s.variant}" for s in sheets if re.search(r"&(gt|lt|amp|#\d+);", s.md)]
+    assert not bad, bad
+
+
+def test_unknowns_are_asked_never_given(sheets: list[Rendered]) -> None:
+    for s in sheets:
+        given = {r.symbol for r in s.data.data if r.symbol}
+        asked = {r.symbol for r in s.data.asked if r.symbol}
+        assert not given & asked, (s.task, s.variant, given & asked)
+        assert all("unknown" not in r.text for r in s.data.data), (s.task, s.variant)
+
+
+def test_help_fits_the_task(sheets: list[Rendered]) -> None:
+    for s in sheets:
+        asked = {r.name for r in s.data.asked}
+        examples = re.findall(r"`([A-Za-z_][A-Za-z0-9_-]*): [^`]*`", s.data.answer_help)
+        assert examples, (s.task, s.variant, "no example of an answer")
+        assert set(examples) <= asked, (s.task, s.variant, set(examples) - asked)
+        if "path_BC" not in asked:
+            assert "path" not in s.data.answer_help, (s.task, s.variant)
+        assert ANSWER_FILE.format(task=s.task) in s.html
+        assert ANSWER_FILE.format(task=s.task) in s.md
+
+
+def test_template_comments_fit_the_task(sheets: list[Rendered]) -> None:
+    for s in sheets:
+        template = answer_template(s.data, STUDENT)
+        comments = "\n".join(line for line in template.splitlines() if line.startswith("#"))
+        for name in re.findall(r"\b([A-Za-z_][A-Za-z0-9_-]*):\s*[-\d.]", comments):
+            assert name in {r.name for r in s.data.asked}, (s.task, s.variant, name)
+        assert "tau" not in comments or "tau" in {r.name for r in s.data.asked}
+
+
+def flagged(task: str, variant: str) -> dict[str, dict]:
+    path = VARIANTS_ROOT / task / (f"v{int(variant):02d}.yaml" if variant.isdigit() else f"{variant}.yaml")
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    return {n: a for n, a in (data.get("assumed") or {}).items() if a["changes_answer"]}
+
+
+def test_every_assumed_value_that_changes_an_answer_is_on_the_sheet(sheets: list[Rendered]) -> None:
+    count = 0
+    for s in sheets:
+        for name, a in flagged(s.task, s.variant).items():
+            shown = value_text(a["value"], a.get("unit", ""))
+            rows = [r for r in s.data.data if r.symbol == name and r.note == ASSUMED_NOTE]
+            assert rows and rows[0].text == shown, (s.task, s.variant, name)
+            html_row = f"{_html_text(name)} = {_html_text(shown)} <span class=\"note\">({ASSUMED_NOTE})</span>"
+            assert html_row in s.html, (s.task, s.variant, html_row)
+            count += 1
+    assert count >= 60
+
+
+def _html_text(text: str) -> str:
+    from dynagrade.sheets import _html
+
+    return str(_html(text))
+
+
+def test_values_that_cancel_stay_off_and_reasons_go_to_the_key(sheets: list[Rendered]) -> None:
+    for s in sheets:
+        on_sheet = {r.symbol for r in s.data.data if r.note == ASSUMED_NOTE}
+        assert set(flagged(s.task, s.variant)) <= on_sheet | {
+            r.symbol for r in s.data.data
+        }, (s.task, s.variant)
+        for note in s.data.key_notes:
+            assert note not in s.html and note not in s.md
+
+
+def test_the_key_shows_the_transcription_notes() -> None:
+    task = tasks()["8.1"]
+    scene = task.load("11")
+    data = task.sheet_data(scene).model_copy(update={"figure_svg": STUB_SVG})
+    key = task.answer_key(scene)
+    assert key_rows(key)
+    for fmt in ("html", "md"):
+        text = render_key([key_entry(key, data)], fmt=fmt)  # type: ignore[arg-type]
+        assert "decimal comma" in text and "Transcription notes" in text
+
+
+def test_html_is_well_formed(sheets: list[Rendered]) -> None:
+    from tests.test_sheets import well_formed
+
+    for s in sheets[::15]:
+        well_formed(s.html)
+        for svg in re.findall(r"<svg\b.*?</svg>|<svg\b[^>]*/>", s.html, flags=re.S):
+            ET.fromstring(svg)
+
+
+@pytest.mark.parametrize(
+    ("code", "textbook_html"),
+    [
+        ("v_B = 2*v_A", "v<sub>B</sub> = 2 v<sub>A</sub>"),
+        ("i3y = sqrt(2)*r", "i<sub>3y</sub> = √2 r"),
+        ("a1: m/s^2", "a<sub>1</sub>: m/s²"),
+        ("alpha = 30 deg", "α = 30°"),
+        ("G4 on O1D", "G<sub>4</sub> on O<sub>1</sub>D"),
+        ("s = 0.1*pi m", "s = 0.1π m"),
+        ("M = 40 N*m", "M = 40 N·m"),
+        ("sqrt(O1O^2 + OA^2)", "√(O<sub>1</sub>O² + OA²)"),
+        ("type `v_B: 7.53 m/s`", "type <code>v_B: 7.53 m/s</code>"),
+        ("the pin, spin, 8.1 variant 11", "the pin, spin, 8.1 variant 11"),
+        ("a1 > g", "a<sub>1</sub> &gt; g"),
+    ],
+)
+def test_typesetting(code: str, textbook_html: str) -> None:
+    assert _html_text(code) == textbook_html
+
+
+def test_unbalanced_backticks_are_an_error() -> None:
+    with pytest.raises(ValueError, match="backticks"):
+        textbook("a `b")
