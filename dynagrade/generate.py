@@ -133,7 +133,7 @@ def template_text(
     lines = [
         f"# dynagrade answer file: task {task}, variant {variant}",
         f"# Student: {student_name}",
-        "# Write each answer after its name, e.g.  tau: 2.50 s   (see the sheet for the format).",
+        "# Write each answer after its name, as the sheet shows.",
         "# Do not change id, task or variant.",
         f"id: {_yaml_str(student_id)}",
         f"task: {_yaml_str(task)}",
@@ -277,7 +277,7 @@ def _write_sheets(
         for fmt in sheets.FORMATS:
             text = sheets.render_sheet(
                 data, student_id=entry.id, student_name=entry.name, answer_template=template,
-                fmt=fmt, figure_file=f"../../{figure}",
+                fmt=fmt, figure_file=f"../../{figure}", answer_file=entry.answer_template,
             )  # fmt: skip
             write_atomic(out / sheet.with_suffix(f".{fmt}"), text)
         write_atomic(out / entry.answer_template, template)
