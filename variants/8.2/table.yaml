@@ -337,16 +337,16 @@ rows:
     notes: "Consider connecting rod 3 as a thin homogeneous rod"
     corrections: {}
     doubts: []
-  # OCR copy A, seed line 513: 10 | 200 | 2m | ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~ | · | 25 | 15 | 22 | · | 60 | · | 015 | · | 0.2 - | Naglaat the mass of the enge
-  # OCR copy B, seed line 514 (chosen): 10 | m | 5111 | III | · | 55 | 15 | 32 | _ | 00 | _ | 0,15 | · | 0,211 | Neglect the mass of the cage
+  # OCR copy A, seed line 513 (chosen for m2, R2, i2, alpha): 10 | 200 | 2m | ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~ | · | 25 | 15 | 22 | · | 60 | · | 015 | · | 0.2 - | Naglaat the mass of the enge
+  # OCR copy B, seed line 514 (chosen for m1, m3): 10 | m | 5111 | III | · | 55 | 15 | 32 | _ | 00 | _ | 0,15 | · | 0,211 | Neglect the mass of the cage
   - variant: 18
     m1: "1"
-    m2: "5"
+    m2: "2"
     m3: "1"
     m4: null
-    R2: 55
+    R2: 25
     R3: 15
-    i2: 32
+    i2: 22
     i3: null
     alpha: 60
     beta: null
@@ -356,24 +356,41 @@ rows:
     notes: "Neglect the mass of the cage"
     corrections:
       variant: "both OCR copies (seed lines 513 and 514) print '10'; they sit between rows 17 and 19 and row 10 is already printed at line 498, so this is row 18 ('8' read as '0')"
-      row: "two OCR copies; copy B (seed line 514) chosen, see doubts. Copy A (line 513): '200 | 2m | ~~~~ | · | 25 | 15 | 22 | · | 60 | · | 015 | · | 0.2 - | Naglaat the mass of the enge'"
+      row: "two OCR copies of one row; each cell is taken from the copy that reads it legibly, and where both are legible and differ (m2, R2, i2) copy A is chosen: see doubts"
       m1: "copy B prints 'm' (copy A: '200', garbage)"
-      m2: "copy B prints '5111' = '5' + 'm' broken into three strokes ('111', as m3 'III' in the same line); read 5m. Copy A prints '2m'"
+      m2: "copy A prints '2m' (clean); copy B prints '5111', read before as 5m ('5' + 'm' in three strokes)"
       m3: "copy B prints 'III' (italic m broken into three strokes) = m; copy A is illegible ('~~~~')"
-      R2: "copy B prints '55'; copy A prints '25'"
-      i2: "copy B prints '32'; copy A prints '22'"
-      alpha: "copy B prints '00' (not an angle); copy A prints '60', and 60 is the only legible reading in either copy"
+      R2: "copy A prints '25'; copy B prints '55'"
+      i2: "copy A prints '22'; copy B prints '32'"
+      alpha: "copy A prints '60'; copy B prints '00' (not an angle)"
       f: "copy B prints '0,15'; copy A '015' (comma lost); both 0.15"
       s: "copy B prints '0,211', copy A '0.2 -': 0,2π with π rendered as '11' in B and lost (' -') in A; s = 0.211 m would be the only 3-decimal s in the table"
     doubts:
       - column: "row"
-        text: "Row 18 exists twice in the OCR with conflicting m2 (5m vs 2m), R2 (55 vs 25 cm), i2 (32 vs 22 cm) and unreadable cells. Copy B (line 514) was chosen: it is the only copy in which every cell is legible (copy A's m3 is '~~~~', its m1 is '200', its s lost π), its text is clean ('0,15', 'Neglect the mass of the cage' vs A's '015', 'Naglaat the mass of the enge'), and its digits need no change; reading B literally means copy A misread three digits, the same count as the reverse, so the cleaner copy wins the tie."
+        text: >-
+          Row 18 exists twice in the OCR, conflicting in m2 (2m / 5m), R2 (25 / 55 cm) and i2 (22 /
+          32 cm). Re-weighed (this choice replaces an earlier one of copy B): (1) the digits alone
+          are a tie, either reading needs three misread digits in the other copy, and which line's
+          words are cleaner ('Neglect the mass of the cage' vs 'Naglaat ...') says nothing about
+          its digits: copy B also garbles α ('00') and m2 ('5111'), while copy A's m2, R2, R3, i2,
+          α cells are all clean; (2) the table: R2 = 55 cm would be by far its largest radius
+          (every other row gives 10-30 cm), and i2/R2 = 32/55 = 0.58 would lie below every other
+          row that gives both (0.67-0.90), while copy A's 22/25 = 0.88 lies inside; (3) the
+          mechanism: with copy B's numbers the only planetary gear that turns the cage a definite
+          angle makes wheel 2 a 55 cm internal ring gear, whose radius of gyration cannot be 0.58 R2
+          (the material of a ring gear lies at or outside R/√2 = 38.9 cm); copy A makes wheel 2 a
+          sun with an ordinary i2 = 0.88 R2 in a fixed ring of R2 + 2 R3 = 55 cm; (4) row 5, the
+          other 'Neglect the mass of the cage' row with α = 60° and R3 = 15 cm, reads m | 2m | m |
+          R2 = 20 | R3 = 15 | i2 = 18: copy A (m2 = 2m, i2/R2 = 0.88 against row 5's 0.90) is the same
+          design, scaled. Copy A is chosen; m1 and m3 come from copy B (copy A's are illegible).
+          Copy B's reading gives v1 = 1.559 m/s, a1 = 1.399 m/s² (2.4 % and 4.7 % below); check
+          against the printed book.
       - column: "m2"
-        text: "5m (copy B, '5111') vs 2m (copy A). A third reading, 3m, would explain both copies by misreads of '3' (B: 3→5 in m2 and R2; A: 3→2 in m2, R2, i2), with R2 = 35 cm; check against the printed book."
+        text: "2m (copy A) vs 5m (copy B, '5111'). A third reading, 3m with R2 = 35 cm, would explain both copies by misreads of '3'; it is not taken (copy A needs no misread at all)."
       - column: "R2"
-        text: "55 cm (copy B) vs 25 cm (copy A), possibly 35 cm (see m2). i2/R2 = 32/55 = 0.58 is lower than in every other row that gives both (0.67-0.90), which speaks somewhat for 25/22 (0.88) or 35/32 (0.91)."
+        text: "25 cm (copy A) vs 55 cm (copy B); 55 cm would be the table's largest radius by far (others 10-30 cm)."
       - column: "i2"
-        text: "32 cm (copy B) vs 22 cm (copy A)."
+        text: "22 cm (copy A, i2/R2 = 0.88) vs 32 cm (copy B, i2/R2 = 0.58, below every other row's 0.67-0.90)."
   # seed line 515: 19 | m | 1/3m | 1/10m | m | 24 | — | 20 | · | 60 | · | 0,15 | — | 1,5
   - variant: 19
     m1: "1"
