@@ -20,6 +20,17 @@ Rolling without slipping on a line of direction e (surface on the right of e)::
 
           ( ● )   θ = -s/R         s: displacement of the centre along e
         ───────► e
+
+A screw of ``pitch`` p (travel per turn) advances its nut along e as the screw turns
+counter-clockwise (a right-hand thread seen from the tip of e x k)::
+
+        ══╪══╪══╪══► e      (ΔP_nut − ΔP_screw)·e = p (θ_screw − θ_nut) / 2π
+
+A point on a circle (a pendulum bob, a joint on a crank) has its polar angle φ as a coordinate::
+
+            ● P = C + ρ (cos(φ0 + φ), sin(φ0 + φ))
+           /
+          C ·····  φ0 drawn, φ from the drawing, counter-clockwise
 """
 
 from __future__ import annotations
@@ -177,8 +188,119 @@ class CrankSlider(Record):
     side: Literal[1, -1] = 1
 
 
+class Turn(Record):
+    """Make the rotation of ``body`` (counter-clockwise, radians, from the drawing) the
+    generalized coordinate ``coordinate``; the body may be anywhere (a cylinder unwinding from
+    threads, a coupler): other connections place its centre."""
+
+    kind: Literal["turn"] = "turn"
+    body: str
+    coordinate: str
+
+
+class Circle(Record):
+    """The centre of ``body`` moves on the circle of ``radius`` about the fixed point (x, y); in
+    the drawing it is at ``angle`` degrees from that point.  ``coordinate`` makes the turn φ of
+    the radius (rad, counter-clockwise from the drawing) a generalized coordinate.
+
+    ``rigid: true``: the body turns with the radius (a pendulum rod, θ = φ); ``rotates: false``:
+    it translates (θ = 0); otherwise its rotation is left to other connections.
+    """
+
+    kind: Literal["circle"] = "circle"
+    body: str
+    x: Num = 0
+    y: Num = 0
+    radius: Num
+    angle: Num = 0
+    coordinate: str | None = None
+    rigid: bool = False
+    rotates: bool = True
+
+    @model_validator(mode="after")
+    def _turning(self) -> Circle:
+        if self.rigid and not self.rotates:
+            raise ValueError(
+                f"circle {self.body}: rigid: true turns the body, rotates: false forbids it"
+            )
+        return self
+
+
+class Screw(Record):
+    """A screw of ``pitch`` (travel per turn, m) on body ``turns`` drives the nut ``body`` along
+    the direction ``angle`` (degrees): a counter-clockwise turn advances it along that direction
+    (a negative pitch for a left-hand thread).  Both are placed by other connections first; the
+    relation counts travel and turn relative to each other (a screw in a moving frame)::
+
+        (ΔP_body − ΔP_turns)·e = pitch (θ_turns − θ_body) / 2π
+    """
+
+    kind: Literal["screw"] = "screw"
+    body: str
+    turns: str
+    pitch: Num
+    angle: Num
+
+
+class Rack(Record):
+    """A rack ``body`` meshing with the pinion ``pinion`` moves along ``angle`` (degrees) with the
+    pinion's pitch circle; the teeth engage on the ``side`` of e (as a thread's rim end, see
+    :class:`Segment`).  Give the pitch ``radius`` or the ``pitch`` of the rack per turn of the
+    pinion (teeth × tooth pitch = 2π r)."""
+
+    kind: Literal["rack"] = "rack"
+    body: str
+    pinion: str
+    angle: Num
+    side: Literal["left", "right"]
+    radius: Num | None = None
+    pitch: Num | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> Rack:
+        if (self.radius is None) == (self.pitch is None):
+            raise ValueError(f"rack {self.body}: give exactly one of radius, pitch")
+        return self
+
+
+class Joint(Record):
+    """A massless joint ``body`` (between two springs in series) moving along the line through
+    (x, y) at ``angle``: its travel is no coordinate, it follows from the balance of the springs
+    on it (Π stationary in the travel; :attr:`dynagrade.scene.model.Model.joint_laws`)::
+
+        ├─VVV─○─VVV─● load        c1 λ1 ∂λ1/∂u + c2 λ2 ∂λ2/∂u = 0  fixes u(q)
+    """
+
+    kind: Literal["joint"] = "joint"
+    body: str
+    x: Num = 0
+    y: Num = 0
+    angle: Num = 0
+
+    def travel(self) -> sp.Symbol:
+        """Return the symbol of the joint's travel along its line (m)."""
+        return joint_symbol(self.body)
+
+
+def joint_symbol(body: str) -> sp.Symbol:
+    """Return the symbol ``u_<body>`` of a massless joint's travel."""
+    return sp.Symbol(f"u_{body}", real=True)
+
+
 Connection = Annotated[
-    Fixed | Slides | Rolls | Thread | Gear | CrankSlider | Carried | Attached,
+    Fixed
+    | Slides
+    | Rolls
+    | Thread
+    | Gear
+    | CrankSlider
+    | Carried
+    | Attached
+    | Turn
+    | Circle
+    | Screw
+    | Rack
+    | Joint,
     Field(discriminator="kind"),
 ]
 
@@ -205,6 +327,8 @@ def relations(
             turn = th - sp.Symbol(conn.coordinate, real=True)
             return [*out, _eq(f"{conn.body}.θ = {conn.coordinate}", turn)]
         return out + ([] if conn.rotates else [_eq(f"{conn.body}.θ", th)])
+    if isinstance(conn, (Turn, Circle, Screw, Rack, Joint)):
+        return _more_relations(conn, symbols, reference, where)
     if isinstance(conn, (Slides, Rolls)) and conn.carrier is not None:
         return _on_moving_line(conn, symbols, reference, where)
     if isinstance(conn, (Slides, Rolls)):
@@ -273,6 +397,56 @@ def relations(
             out.append(_eq(f"{conn.body} turns with {conn.carrier}", th - thc))
         return out
     return _crank_slider(conn, symbols, reference, where)
+
+
+def _more_relations(
+    conn: Turn | Circle | Screw | Rack | Joint,
+    symbols: Mapping[str, sp.Expr],
+    reference: dict[str, tuple[sp.Expr, sp.Expr]],
+    where: str,
+) -> list[Equation]:
+    """Relations of the turn, circle, screw, rack and joint primitives."""
+    if isinstance(conn, Turn):
+        th = pose_symbols(conn.body)[2]
+        return [
+            _eq(f"{conn.body}.θ = {conn.coordinate}", th - sp.Symbol(conn.coordinate, real=True))
+        ]
+    if isinstance(conn, Circle):
+        x, y, th = pose_symbols(conn.body)
+        cx, cy = value(conn.x, symbols, where), value(conn.y, symbols, where)
+        rho, phi0 = value(conn.radius, symbols, where), angle(conn.angle, symbols, where)
+        phi = sp.Symbol(conn.coordinate or f"phi_{conn.body}", real=True)
+        reference[conn.body] = (cx + rho * sp.cos(phi0), cy + rho * sp.sin(phi0))
+        out = [_eq(f"{conn.body}.x on its circle", x - cx - rho * sp.cos(phi0 + phi)),
+               _eq(f"{conn.body}.y on its circle", y - cy - rho * sp.sin(phi0 + phi))]  # fmt: skip
+        if conn.rigid:
+            out.append(_eq(f"{conn.body} turns with its radius", th - phi))
+        elif not conn.rotates:
+            out.append(_eq(f"{conn.body} translates", th))
+        return out
+    if isinstance(conn, Joint):
+        x, y, th = pose_symbols(conn.body)
+        x0, y0 = value(conn.x, symbols, where), value(conn.y, symbols, where)
+        ex, ey = unit(angle(conn.angle, symbols, where))
+        reference[conn.body] = (x0, y0)
+        return [_eq(f"joint {conn.body} on its line", (x - x0) * ey - (y - y0) * ex),
+                _eq(f"joint {conn.body} travel", (x - x0) * ex + (y - y0) * ey - conn.travel()),
+                _eq(f"joint {conn.body} translates", th)]  # fmt: skip
+    driver = conn.turns if isinstance(conn, Screw) else conn.pinion
+    for name in (conn.body, driver):
+        if name not in reference:
+            raise ValueError(f"{where}: place {name} before the {conn.kind} that couples it")
+    ex, ey = unit(angle(conn.angle, symbols, where))
+    (xb, yb, thb), (xd, yd, thd) = pose_symbols(conn.body), pose_symbols(driver)
+    (xb0, yb0), (xd0, yd0) = reference[conn.body], reference[driver]
+    travel = ((xb - xb0) - (xd - xd0)) * ex + ((yb - yb0) - (yd - yd0)) * ey
+    if isinstance(conn, Screw):
+        lead = value(conn.pitch, symbols, where) / (2 * sp.pi)
+        return [_eq(f"screw {conn.turns} drives {conn.body}", travel - lead * (thd - thb))]
+    r = (value(conn.radius, symbols, where) if conn.radius is not None
+         else value(conn.pitch, symbols, where) / (2 * sp.pi))  # fmt: skip
+    rim = -r * thd if conn.side == "left" else r * thd
+    return [_eq(f"rack {conn.body} on pinion {conn.pinion}", travel - rim)]
 
 
 def _on_moving_line(conn: Slides | Rolls, symbols, reference, where) -> list[Equation]:  # type: ignore[no-untyped-def]

@@ -114,7 +114,34 @@ class Spring(Record):
     a potential c λ²/2 of negative stiffness): it is not drawn as a spring."""
 
 
+class TorsionSpring(Record):
+    """A torsion (spiral) spring of stiffness ``c`` (N·m/rad) on ``body``: its twist is the
+    rotation of ``body`` from the drawing, relative to body ``to`` (the ground without it)::
+
+        λ = Δθ_body − Δθ_to  (rad, counter-clockwise)      Π = c ((f_st + λ)² − f_st²) / 2
+
+    ``static_twist`` (rad, an expression such as ``M0/c``: not degrees) is its twist in the drawn
+    configuration; left out, it follows from the static equilibrium there, as a linear spring's
+    static extension does (see :meth:`dynagrade.scene.model.Model.static_extensions`).
+    """
+
+    kind: Literal["torsion_spring"] = "torsion_spring"
+    name: str
+    body: str
+    c: Num
+    to: str | None = None
+    static_twist: Num | None = None
+
+    @property
+    def static_extension(self) -> Num | None:
+        """Return the static twist: the elastic elements share one rule for their pre-load."""
+        return self.static_twist
+
+
+Elastic = Spring | TorsionSpring
+"""The conservative force elements besides gravity."""
+
 Force = Annotated[
-    Push | Couple | Friction | RollingFriction | BrakeShoe | Viscous | Spring,
+    Push | Couple | Friction | RollingFriction | BrakeShoe | Viscous | Spring | TorsionSpring,
     Field(discriminator="kind"),
 ]

@@ -23,7 +23,10 @@ from dynagrade.scene.connections import (
     Connection,
     CrankSlider,
     Gear,
+    Joint,
+    Rack,
     Rolls,
+    Screw,
     Slides,
     Thread,
     relations,
@@ -37,6 +40,7 @@ from dynagrade.scene.forces import (
     Push,
     RollingFriction,
     Spring,
+    TorsionSpring,
     Viscous,
 )
 
@@ -72,9 +76,16 @@ class Scene(Record):
             for name in _bodies_named(item):
                 if name not in known:
                     raise ValueError(f"{item.kind}: unknown body {name!r}")
-        springs = [f.name for f in self.forces if isinstance(f, Spring)]
+        springs = [f.name for f in self.forces if isinstance(f, (Spring, TorsionSpring))]
         if len(set(springs)) != len(springs):
             raise ValueError("two springs share a name")
+        joints = {c.body for c in self.connections if isinstance(c, Joint)}
+        for b in self.bodies:
+            if b.name in joints and str(b.mass).strip() not in ("0", "0.0"):
+                raise ValueError(f"joint {b.name}: a joint between springs is massless (mass: 0)")
+        for f in self.forces:
+            if f.body in joints and not isinstance(f, (Spring, TorsionSpring)):
+                raise ValueError(f"joint {f.body}: only springs may act on a massless joint")
         if not 1 <= len(self.coordinates) <= 2:
             raise ValueError("a scene has one or two generalized coordinates")
         return self
@@ -93,8 +104,12 @@ def _bodies_named(item: Connection | Force) -> list[str]:
         return [item.body, item.to]
     if isinstance(item, CrankSlider):
         return [n for n in (item.crank, item.slider, item.rod) if n is not None]
-    if isinstance(item, (Spring, Viscous)):
+    if isinstance(item, (Spring, Viscous, TorsionSpring)):
         return [item.body] + ([item.to] if item.to is not None else [])
+    if isinstance(item, Screw):
+        return [item.body, item.turns]
+    if isinstance(item, Rack):
+        return [item.body, item.pinion]
     if isinstance(item, (Slides, Rolls)):
         return [item.body] + ([item.carrier] if item.carrier is not None else [])
     return [item.body]
@@ -124,17 +139,33 @@ class Model:
         return tuple(sp.Symbol(f"{c}_dot", real=True) for c in self.scene.coordinates)
 
     @cached_property
+    def joints(self) -> tuple[sp.Symbol, ...]:
+        """Return the travels ``u_<body>`` of the massless joints (no coordinates: see
+        :attr:`joint_laws`)."""
+        return tuple(c.travel() for c in self.scene.connections if isinstance(c, Joint))
+
+    @cached_property
     def poses(self) -> dict[str, tuple[sp.Expr, sp.Expr, sp.Expr]]:
         """Return every body's pose (x, y, theta) as a function of q: derived from the
-        connections by the block-triangular solver; a body they leave free is an error."""
+        connections by the block-triangular solver (massless joints placed by
+        :attr:`joint_laws`); a body they leave free is an error."""
+        if not self.joints:
+            return self.linked_poses
+        laws = self.joint_laws
+        return {n: tuple(_tidy(c.xreplace(laws)) for c in pose)  # type: ignore[misc]
+                for n, pose in self.linked_poses.items()}  # fmt: skip
+
+    @cached_property
+    def linked_poses(self) -> dict[str, tuple[sp.Expr, sp.Expr, sp.Expr]]:
+        """Return the poses the connections give, in q and the joints' travels."""
         reference: dict[str, tuple[sp.Expr, sp.Expr]] = {}
         eqs: list[Equation] = []
         for k, conn in enumerate(self.scene.connections):
             eqs.extend(relations(conn, self.symbols, reference, k))
         eqs = [Equation(f"K{i}:{e.name}", e.text, e.residual) for i, e in enumerate(eqs)]
         wanted = [s for b in self.scene.bodies for s in pose_symbols(b.name)]
-        # Parameters and coordinates are known symbols; every pose symbol is to be found.
-        given: dict[sp.Symbol, sp.Expr] = {q: q for q in self.q}
+        # Parameters, coordinates and joint travels are known symbols; every pose is to be found.
+        given: dict[sp.Symbol, sp.Expr] = {q: q for q in (*self.q, *self.joints)}
         given.update({p: p for p in self.symbols.values()})
         where = f"scene {self.scene.title!r}"
         try:
@@ -149,12 +180,42 @@ class Model:
         solved: dict[sp.Symbol, sp.Expr] = {}
         for block in plan.blocks:
             residuals = [eq.residual.subs(solved) for eq in block.equations]
-            roots = sp.solve(residuals, list(block.unknowns), dict=True)
+            # sin/cos of numbers as opaque symbols: solve would expand cos(7π/36) into radicals.
+            trig = {t: sp.Dummy() for r in residuals for t in r.atoms(sp.sin, sp.cos)
+                    if not t.free_symbols}  # fmt: skip
+            back = {d: t for t, d in trig.items()}
+            residuals = [r.xreplace(trig) for r in residuals]
+            roots = [{k: v.xreplace(back) for k, v in root.items()}
+                     for root in sp.solve(residuals, list(block.unknowns), dict=True)]  # fmt: skip
             if len(roots) != 1:
                 raise SolveError(f"{where}: the connections fix {block.unknowns} "
                                  f"{'ambiguously' if roots else 'inconsistently'}")  # fmt: skip
-            solved.update(roots[0])
+            solved.update({k: _tidy(v) for k, v in roots[0].items()})
         return {b.name: tuple(solved[s] for s in pose_symbols(b.name)) for b in self.scene.bodies}  # type: ignore[misc]
+
+    @cached_property
+    def joint_laws(self) -> dict[sp.Symbol, sp.Expr]:
+        """Return each massless joint's travel u(q): the springs on it balance at every instant,
+        ∂Π/∂u = Σ c_i (f_i + λ_i) ∂λ_i/∂u = 0.  With the joint in equilibrium in the drawing
+        (Σ c_i f_i ∂λ_i/∂u = 0, part of :meth:`static_extensions`) and λ linear in u (straight
+        springs on a joint moving straight) the pre-loads drop out: Σ c_i λ_i ∂λ_i/∂u = 0."""
+        where = f"scene {self.scene.title!r}"
+        eqs = []
+        for u in self.joints:
+            terms = sp.Integer(0)
+            for element in self.elastic:
+                lam = self.linked_extensions[element.name]
+                if sp.diff(lam, u, 2) != 0:
+                    raise ValueError(f"{where}: spring {element.name!r} is not straight along "
+                                     f"the line of joint {u.name[2:]}")  # fmt: skip
+                c = value(element.c, self.symbols, f"spring {element.name!r}: c")
+                terms += c * lam * sp.diff(lam, u)
+            eqs.append(sp.expand(terms))
+        roots = sp.solve(eqs, list(self.joints), dict=True)
+        if len(roots) != 1 or set(roots[0]) != set(self.joints):
+            raise ValueError(f"{where}: the springs do not hold the joint(s) "
+                             f"{', '.join(u.name[2:] for u in self.joints)} in place")  # fmt: skip
+        return {u: sp.simplify(e) for u, e in roots[0].items()}
 
     @cached_property
     def inertia(self) -> dict[str, tuple[sp.Expr, sp.Expr]]:
@@ -179,35 +240,48 @@ class Model:
     def potential(self) -> sp.Expr:
         """Return Π(q): gravity (zero in a horizontal scene) and the springs, whose static
         extensions are given or follow from equilibrium (:meth:`static_extensions`)."""
-        if not self.springs:
+        if not self.elastic:
             return self.gravity_potential
         return self.potential_with(self.static_extensions)
 
     @cached_property
     def gravity_potential(self) -> sp.Expr:
         """Return Π(q) of gravity alone (zero in a horizontal scene)."""
+        return self._gravity(self.poses)
+
+    def _gravity(self, poses: Mapping[str, tuple[sp.Expr, sp.Expr, sp.Expr]]) -> sp.Expr:
         if not self.scene.vertical:
             return sp.Integer(0)
-        return sum((m * G * self.poses[n][1] for n, (m, _) in self.inertia.items()), sp.Integer(0))
+        return sum((m * G * poses[n][1] for n, (m, _) in self.inertia.items()), sp.Integer(0))
 
     # ----------------------------------------------------------------------- springs
 
     @cached_property
     def springs(self) -> tuple[Spring, ...]:
-        """Return the scene's springs (the conservative force elements besides gravity)."""
+        """Return the scene's linear springs."""
         return tuple(f for f in self.scene.forces if isinstance(f, Spring))
+
+    @cached_property
+    def elastic(self) -> tuple[Spring | TorsionSpring, ...]:
+        """Return the conservative force elements besides gravity: linear and torsion springs."""
+        return tuple(f for f in self.scene.forces if isinstance(f, (Spring, TorsionSpring)))
 
     @cached_property
     def static_symbols(self) -> dict[str, sp.Symbol]:
         """Return the symbol ``f_st_<name>`` of each spring's static extension, by spring name."""
-        return {s.name: sp.Symbol(f"f_st_{s.name}", real=True) for s in self.springs}
+        return {s.name: sp.Symbol(f"f_st_{s.name}", real=True) for s in self.elastic}
 
     def _point(
-        self, body: str, radius: str | float | None, at: str | float, where: str
+        self,
+        body: str,
+        radius: str | float | None,
+        at: str | float,
+        where: str,
+        poses: Mapping[str, tuple[sp.Expr, sp.Expr, sp.Expr]] | None = None,
     ) -> tuple[sp.Expr, sp.Expr]:
         """Return the position (x, y) of a point of ``body`` (its centre, or a point at
         ``radius`` from it at ``at`` degrees in the drawn configuration, turning with it)."""
-        x, y, th = self.poses[body]
+        x, y, th = (poses or self.poses)[body]
         if radius is None:
             return x, y
         rho = value(radius, self.symbols, where)
@@ -217,34 +291,57 @@ class Model:
     @cached_property
     def spring_extensions(self) -> dict[str, sp.Expr]:
         """Return λ(q) of each spring: its extension from the drawn configuration, exact along
-        its fixed direction e (the spring does not turn): (ΔP_body - ΔP_to)·e."""
-        zero = {q: 0 for q in self.q}
+        its fixed direction e (the spring does not turn): (ΔP_body - ΔP_to)·e; of a torsion
+        spring its twist Δθ_body − Δθ_to (rad)."""
+        if not self.joints:
+            return self.linked_extensions
+        laws = self.joint_laws
+        return {n: sp.expand(e.xreplace(laws)) for n, e in self.linked_extensions.items()}
+
+    @cached_property
+    def linked_extensions(self) -> dict[str, sp.Expr]:
+        """Return λ of each spring in q and the joints' travels (:attr:`linked_poses`)."""
+        zero = {q: 0 for q in (*self.q, *self.joints)}
+        poses = self.linked_poses
         out = {}
-        for k, spring in enumerate(self.springs):
+        for k, spring in enumerate(self.elastic):
+            if isinstance(spring, TorsionSpring):
+                lam = poses[spring.body][2] - poses[spring.body][2].subs(zero)
+                if spring.to is not None:
+                    lam -= poses[spring.to][2] - poses[spring.to][2].subs(zero)
+                out[spring.name] = sp.expand(lam)
+                continue
             where = f"spring {spring.name!r} (spring {k + 1})"
             a = angle(spring.angle, self.symbols, where)
             ex, ey = sp.cos(a), sp.sin(a)
-            px, py = self._point(spring.body, spring.radius, spring.at, where)
+            px, py = self._point(spring.body, spring.radius, spring.at, where, poses)
             lam = (px - px.subs(zero)) * ex + (py - py.subs(zero)) * ey
             if spring.to is not None:
-                tx, ty = self._point(spring.to, spring.to_radius, spring.to_angle, where)
+                tx, ty = self._point(spring.to, spring.to_radius, spring.to_angle, where, poses)
                 lam -= (tx - tx.subs(zero)) * ex + (ty - ty.subs(zero)) * ey
             out[spring.name] = lam
         return out
 
-    def potential_with(self, statics: Mapping[str, sp.Expr | float]) -> sp.Expr:
+    def potential_with(
+        self, statics: Mapping[str, sp.Expr | float], *, linked: bool = False
+    ) -> sp.Expr:
         """Return Π(q) of gravity and the springs for given static extensions (by spring name):
-        Σ c ((f_st + λ)² - f_st²) / 2, so that the springs add nothing at q = 0."""
-        missing = [s.name for s in self.springs if s.name not in statics]
+        Σ c ((f_st + λ)² - f_st²) / 2, so that the springs add nothing at q = 0; ``linked``: in
+        q and the joints' travels (before :attr:`joint_laws`)."""
+        missing = [s.name for s in self.elastic if s.name not in statics]
         if missing:
             raise ValueError(f"no static extension for spring(s): {', '.join(missing)}")
-        unknown = set(statics) - {s.name for s in self.springs}
+        unknown = set(statics) - {s.name for s in self.elastic}
         if unknown:
             raise ValueError(f"unknown spring(s): {', '.join(sorted(unknown))}")
-        out = self.gravity_potential
-        for spring in self.springs:
+        if linked and self.joints:
+            out = self._gravity(self.linked_poses)
+            extensions = self.linked_extensions
+        else:
+            out, extensions = self.gravity_potential, self.spring_extensions
+        for spring in self.elastic:
             c = value(spring.c, self.symbols, f"spring {spring.name!r}: c")
-            f, lam = sp.sympify(statics[spring.name]), self.spring_extensions[spring.name]
+            f, lam = sp.sympify(statics[spring.name]), extensions[spring.name]
             out += c * ((f + lam) ** 2 - f**2) / 2
         return out
 
@@ -269,16 +366,22 @@ class Model:
         """
         given = {
             s.name: value(s.static_extension, self.symbols, f"spring {s.name!r}: static_extension")
-            for s in self.springs
+            for s in self.elastic
             if s.static_extension is not None
         }
-        open_ = [s.name for s in self.springs if s.static_extension is None]
+        open_ = [s.name for s in self.elastic if s.static_extension is None]
         if not open_:
             return given
         fs = [self.static_symbols[n] for n in open_]
-        pot = self.potential_with({**given, **dict(zip(open_, fs, strict=True))})
+        trial = {**given, **dict(zip(open_, fs, strict=True))}
+        pot = self.potential_with(trial)
         zero = {q: 0 for q in self.q}
         eqs = [sp.expand(sp.diff(pot, q).subs(zero)) for q in self.q]
+        if self.joints:
+            # A massless joint is in equilibrium too: the springs on it balance in the drawing.
+            raw = self.potential_with(trial, linked=True)
+            rest = {v: 0 for v in (*self.q, *self.joints)}
+            eqs += [sp.expand(sp.diff(raw, u).subs(rest)) for u in self.joints]
         solutions = sp.linsolve(eqs, fs)
         if not solutions:
             raise NotEquilibriumError(
@@ -300,7 +403,7 @@ class Model:
                     f"depends on it (springs {', '.join(names)} move on a curve): give "
                     "static_extension for all but one of them"
                 )
-            cs = {s.name: value(s.c, self.symbols, f"spring {s.name!r}: c") for s in self.springs}
+            cs = {s.name: value(s.c, self.symbols, f"spring {s.name!r}: c") for s in self.elastic}
             energy = sum((cs[n] * roots[f] ** 2 for n, f in zip(open_, fs, strict=True)),
                          sp.Integer(0))  # fmt: skip
             (best,) = sp.solve([sp.diff(energy, f) for f in free], free, dict=True)
@@ -329,7 +432,7 @@ class Model:
         for k, force in enumerate(self.scene.forces):
             if only is not None and force.body not in only:
                 continue
-            if isinstance(force, Spring):
+            if isinstance(force, (Spring, TorsionSpring)):
                 continue  # conservative: in the potential
             where = f"force {k + 1} ({force.kind})"
             jac = self.jacobian(force.body)
@@ -391,6 +494,15 @@ class Model:
             if isinstance(conn, (Slides, Rolls)) and conn.body == body:
                 return angle(conn.angle, self.symbols, where)
         raise ValueError(f"{where}: body {body} does not move along a line; give normal explicitly")
+
+
+def _tidy(expr: sp.Expr) -> sp.Expr:
+    """Return a pose as a textbook writes it: the solver's ``x cos a/(sin² a + cos² a)``
+    becomes ``x cos a`` (every sin² a + cos² a of one argument replaced by 1, nothing else)."""
+    args = {f.args[0] for f in expr.atoms(sp.sin)} & {f.args[0] for f in expr.atoms(sp.cos)}
+    for a in args:
+        expr = expr.subs(sp.sin(a) ** 2 + sp.cos(a) ** 2, 1)
+    return expr
 
 
 def numeric(expr: sp.Expr, values: Mapping[str, float], model: Model) -> sp.Expr:

@@ -45,9 +45,9 @@ from pydantic import Field, model_validator
 
 from dynagrade.models import Record
 from dynagrade.scene.bodies import pose_symbols
-from dynagrade.scene.connections import Connection, relations
+from dynagrade.scene.connections import Connection, Turn, relations
 from dynagrade.scene.expressions import value
-from dynagrade.scene.forces import Couple, Push, Spring
+from dynagrade.scene.forces import Couple, Push, Spring, TorsionSpring
 from dynagrade.scene.model import Model, Scene
 
 Num = str | float | int
@@ -82,21 +82,12 @@ class Pin(Record):
     y: Num
 
 
-class Turn(Record):
-    """Make the rotation of ``body`` (counter-clockwise, radians, from the drawing) the
-    generalized coordinate ``coordinate``."""
-
-    kind: Literal["turn"] = "turn"
-    body: str
-    coordinate: str
-
-
 _ENGINE = get_args(get_args(Connection)[0])
 StaticConnection = Annotated[
-    Union[(*_ENGINE, Free, Pin, Turn)],  # type: ignore[valid-type]
+    Union[(*_ENGINE, Free, Pin)],  # type: ignore[valid-type]
     Field(discriminator="kind"),
 ]
-"""The engine's connections plus ``free``, ``pin`` and ``turn``."""
+"""The engine's connections (``turn`` among them) plus ``free`` and ``pin``."""
 
 
 class StaticScene(Scene):
@@ -134,7 +125,7 @@ def _rot(th: sp.Expr, dx: sp.Expr, dy: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 
 
 def _loop_relations(
-    conn: Free | Pin | Turn,
+    conn: Free | Pin,
     symbols: Mapping[str, sp.Expr],
     reference: dict[str, tuple[sp.Expr, sp.Expr]],
     where: str,
@@ -142,9 +133,6 @@ def _loop_relations(
     if isinstance(conn, Free):
         reference[conn.body] = (value(conn.x, symbols, where), value(conn.y, symbols, where))
         return []
-    if isinstance(conn, Turn):
-        return [(f"{conn.body} turns by {conn.coordinate}",
-                 pose_symbols(conn.body)[2] - sp.Symbol(conn.coordinate, real=True))]  # fmt: skip
     px, py = value(conn.x, symbols, where), value(conn.y, symbols, where)
 
     def material(body: str) -> tuple[sp.Expr, sp.Expr]:
@@ -312,7 +300,7 @@ def _relations(
     reference: dict[str, tuple[sp.Expr, sp.Expr]] = {}
     pairs: list[tuple[str, sp.Expr]] = []
     for k, conn in enumerate(scene.connections):
-        if isinstance(conn, (Free, Pin, Turn)):
+        if isinstance(conn, (Free, Pin)):
             pairs += _loop_relations(conn, symbols, reference, f"connection {k + 1} ({conn.kind})")
         else:
             pairs += [(e.name, e.residual) for e in relations(conn, symbols, reference, k)]
@@ -558,6 +546,14 @@ def finite_difference_work(
                 if force.static_extension is None:
                     raise StaticsError(f"{where}: spring {force.name!r} needs static_extension")
                 f, c = num(force.static_extension, "static_extension"), num(force.c, "c")
+                out.append(-c * ((f + lam) ** 2 - f**2) / 2)
+            elif isinstance(force, TorsionSpring):
+                lam = pose(z, force.body)[2] - pose(z0, force.body)[2]
+                if force.to is not None:
+                    lam -= pose(z, force.to)[2] - pose(z0, force.to)[2]
+                if force.static_twist is None:
+                    raise StaticsError(f"{where}: torsion spring {force.name!r} needs static_twist")
+                f, c = num(force.static_twist, "static_twist"), num(force.c, "c")
                 out.append(-c * ((f + lam) ** 2 - f**2) / 2)
             else:
                 raise StaticsError(f"{where}: {force.kind} is not an active force of statics")

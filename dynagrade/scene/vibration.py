@@ -29,7 +29,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from dynagrade.scene.expressions import value
-from dynagrade.scene.forces import Spring
+from dynagrade.scene.forces import Spring, TorsionSpring
 from dynagrade.scene.model import G, Model, NotEquilibriumError, UndeterminedStaticsError, numeric
 
 __all__ = [
@@ -78,7 +78,7 @@ class Vibration:
 def _check(model: Model) -> None:
     if len(model.q) != 1:
         raise ValueError("small vibrations: the scene must have one coordinate")
-    others = [f.kind for f in model.scene.forces if not isinstance(f, Spring)]
+    others = [f.kind for f in model.scene.forces if not isinstance(f, (Spring, TorsionSpring))]
     if others:
         raise ValueError(
             "free vibrations of a conservative system: only gravity and springs may act, "
@@ -98,7 +98,7 @@ def _scales(model: Model, values: Mapping[str, float]) -> tuple[float, float]:
             first.append(m * G * sp.diff(y, q))
             second.append(m * G * sp.diff(y, q, 2))
     statics = model.static_extensions
-    for spring in model.springs:
+    for spring in model.elastic:
         c = value(spring.c, model.symbols, f"spring {spring.name!r}: c")
         lam, f = model.spring_extensions[spring.name], statics[spring.name]
         first.append(c * f * sp.diff(lam, q))
