@@ -105,7 +105,7 @@ def pendulum_with_torsion(drawn_at: int) -> dict:
                 "angle": drawn_at,
                 "rigid": True,
             },
-        ],  # fmt: skip
+        ],
         "forces": [{"kind": "torsion_spring", "name": "O", "body": "hub", "c": "c"}],
     }
 
@@ -268,7 +268,7 @@ def test_cylinder_unwinding_rotation_coordinate() -> None:
                            "angle": 270}]},
         ],
     })  # fmt: skip
-    mass, radius = sym(m, "m", "R")
+    (radius,) = sym(m, "R")
     eom = equations_of_motion(m)
     acc = sp.simplify(eom.rhs[0] / eom.mass[0, 0])
     assert sp.simplify(acc - 2 * m.symbols["g"] / (3 * radius)) == 0
