@@ -128,7 +128,7 @@ def layout(solution: Solution) -> Layout:
     w: dict[str, Pt] = {"B": (0.0, 0.0)}
     surfaces: list[tuple[str, tuple[Pt, ...]]] = []
     span = max(max(p[i] for p in flight) - min(p[i] for p in flight) for i in (0, 1))
-    ext = 0.12 * max(span, length)
+    ext = 0.12 * (span or length)  # the surfaces' run beyond C, at the flight's own size
     if landing:
         d, h = v["d"], v["h"]
         w["C"] = (d, h)
@@ -523,28 +523,37 @@ def draw(solution: Solution) -> str:
     for p in ("C", "D", "E"):
         if p in pts:
             c.label(p, p, pts[p], [(1, -1), (-1, -1), (1, 1)])
+
+    def near(tail: Pt, tip: Pt) -> list[Pt]:  # the tip, then further back along the arrow
+        return [_along(tail, (tip[0] - tail[0], tip[1] - tail[1]), f) for f in (1.0, 0.75, 0.5)]
+
+    ends = [(1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1)]
+    if va > 0 or "v_A" in asked:
+        c.label("v_A", q("v_A"), near(A, tip_a), [(0, -1), (-1, -1), (1, -1)])
+    else:
+        c.label("v_A", q("v_A"), A, [(-1, 1), (0, 1), (0, -1)])
+    if lay.path:
+        c.label("v_B", q("v_B"), near(B, tip_b), ends)
+    if "C" in pts and lay.path:
+        c.label("v_C", q("v_C"), near(pts["C"], tip_c), [(1, 1), (1, 0), (-1, 1), *ends])
     if sc.ramp != "level":
         mid = math.atan2(u[1], u[0]) / 2
         r = min(30.0, 0.3 * ab)
         spots = [_along(A, (math.cos(mid), math.sin(mid)), r + k) for k in (2, 14, 28)]
-        c.label("alpha", q("alpha"), spots, [(1, 0), (1, int(math.copysign(1, mid))), (0, 0)])
+        spots.append((A[0] + r + 8, A[1]))  # else beside the reference line, off the angle
+        off = 1 if u[1] < 0 else -1
+        c.label("alpha", q("alpha"), spots, [(0, 0), (1, 0), (0, off), (1, off)])
     if sc.target in ("slope", "ledge") and "C" in pts:
-        mid = v["beta"] / 2
-        spots = [_along(B, (math.cos(mid), math.sin(mid)), r) for r in (42, 56, 72, 92, 115, 140)]
-        c.label("beta", q("beta"), spots, [(1, 1), (1, 0), (0, 0)])
-    if va > 0 or "v_A" in asked:
-        c.label("v_A", q("v_A"), tip_a, [(0, -1), (-1, -1), (1, -1)])
-    else:
-        c.label("v_A", q("v_A"), A, [(-1, 1), (0, 1), (0, -1)])
+        be = v["beta"]  # inside the angle, else just below its face BD
+        rays = [be * f for f in (0.5, 0.35, 0.65)] + [be + 0.35]
+        spots = [_along(B, (math.cos(a), math.sin(a)), r) for a in rays for r in (46, 62, 80, 100)]
+        c.label("beta", q("beta"), spots, [(0, 0), (1, 0)])
     if lay.path:
-        c.label("v_B", q("v_B"), tip_b, [(1, -1), (0, -1), (1, 1)])
         tags = [("T", q("T"))] if "T" in asked or "T" in scene.variant.given else []
         tags += [(PATH, "y(x) = ?")] if PATH in asked else []
         for name, text in tags:  # beside the path, near its middle
             spots = [curve[k] for k in (12, 14, 10, 16, 8, 18, 6, 20)]
             c.label(name, text, spots, [(1, -1), (-1, 1), (1, 1), (-1, -1)])
-    if "C" in pts and lay.path:
-        c.label("v_C", q("v_C"), tip_c, [(1, 1), (1, 0), (-1, 1)])
     c.label("x", "x", (B[0] + 58, B[1]), [(1, -1), (1, 1), (0, -1)])
     c.label("y", "y", (B[0], B[1] + 58), [(-1, 1), (1, 1), (-1, 0), (1, 0)])
 
