@@ -509,7 +509,8 @@ def _is_paper(item: Drawn, root: ET.Element) -> bool:
 
 
 def check_roles(root: ET.Element) -> list[str]:
-    """Check every drawn element sits in an element with a known data-role and a data-name."""
+    """Check every drawn element sits in an element with a known data-role and a data-name,
+    and every text in a label."""
     problems = []
     for item in drawn(root):
         what = f"<{item.tag}> #{item.index}"
@@ -520,6 +521,10 @@ def check_roles(root: ET.Element) -> list[str]:
             problems.append(f"{what}: data-role={item.role!r} is not one of {sorted(ROLES)}")
         elif not item.name:
             problems.append(f"{what} (data-role={item.role}) has no data-name")
+        elif item.tag == "text" and item.role != "label":
+            problems.append(
+                f"{what} {text_of(item)!r} sits in data-role={item.role!r}, not 'label'"
+            )
     return problems
 
 

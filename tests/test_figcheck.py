@@ -81,6 +81,20 @@ CASES: list[tuple[str, Check, str, str | None]] = [
         "no data-name",
     ),
     (
+        "roles: a text must be a label",
+        fc.check_roles,
+        svg(
+            '<g data-role="dimension" data-name="d"><text x="1" y="20" font-size="12">d</text></g>'
+        ),
+        "not 'label'",
+    ),
+    (
+        "roles: a label group's text",
+        fc.check_roles,
+        svg('<g data-role="label" data-name="d"><text x="1" y="20" font-size="12">d</text></g>'),
+        None,
+    ),
+    (
         "roles paper must be unstroked",
         fc.check_roles,
         svg("").replace('stroke="none"/>', "/>"),
