@@ -845,10 +845,16 @@ def main(argv: list[str] | None = None) -> int:
         help="only the install-and-cache figures (warm solve, warm generate, check on 1 vs 2 "
         "cores, grading vs libyaml); --students sets the roster of generate (default 300)",
     )
+    ap.add_argument(
+        "--check-tasks",
+        default=None,
+        help="with --install: check only these tasks (comma-separated; default every task)",
+    )
     args = ap.parse_args(argv)
     if args.install:
         install_figures(args.out, runs=args.repeats or 5, students=args.students or 300,
-                        check_runs=1 if args.quick else 3)  # fmt: skip
+                        check_runs=1 if args.quick else 3,
+                        check_tasks=args.check_tasks.split(",") if args.check_tasks else None)  # fmt: skip
         return 0
     repeats = args.repeats or (1 if args.quick else 5)
     budget = args.budget if args.budget is not None else (3.0 if args.quick else 15.0)
@@ -1271,7 +1277,9 @@ def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, f
     return out
 
 
-def install_figures(out: Path, runs: int, students: int, check_runs: int) -> dict:
+def install_figures(
+    out: Path, runs: int, students: int, check_runs: int, check_tasks: list[str] | None = None
+) -> dict:
     """The figures of issue 12: warm solve, warm generate, check on 1 vs 2 cores, grading cost."""
     import yaml
 
@@ -1313,13 +1321,20 @@ def install_figures(out: Path, runs: int, students: int, check_runs: int) -> dic
     result["generate_warm"] = {**gen, "students": students, "first_run_s": cold_s}
     print(f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s", flush=True)
 
-    print("3/4 check of every variant, cold, on 1 and on 2 processes ...", flush=True)
+    which = check_tasks or [None]
+    print(
+        f"3/4 check, cold, on 1 and on 2 processes: {check_tasks or 'every task'} ...", flush=True
+    )
     check: dict = {}
+
+    def check_cold(jobs: int) -> float:
+        fresh = tmp / f"cache-check-{jobs}-{time.time_ns()}"
+        return sum(_cli(["check", *([t] if t else []), "-j", str(jobs)], fresh) for t in which)
+
     for jobs in (1, 2):
-        check[jobs] = _median_of(check_runs, lambda jobs=jobs: _cli(
-            ["check", "-j", str(jobs)], tmp / f"cache-check-{jobs}-{time.time_ns()}"))  # fmt: skip
+        check[jobs] = _median_of(check_runs, lambda jobs=jobs: check_cold(jobs))
         print(f"    -j {jobs}: {check[jobs]['median_s']:.1f} s", flush=True)
-    result["check_cold"] = {"j1": check[1], "j2": check[2],
+    result["check_cold"] = {"tasks": check_tasks or "all", "j1": check[1], "j2": check[2],
                             "speedup": check[1]["median_s"] / check[2]["median_s"]}  # fmt: skip
 
     print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
@@ -1384,7 +1399,7 @@ def print_install(r: dict) -> None:
     print(f"| `generate` 6 tasks × {g['students']} students, warm | {g['median_s']:.2f} s "
           f"(first run {g['first_run_s']:.0f} s) | < 10 s |")  # fmt: skip
     c = r["check_cold"]
-    print(f"| `check` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
+    print(f"| `check {c['tasks']}` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
           f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | ≥ 1.8× |")  # fmt: skip
     gr = r["grading"]
     print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "

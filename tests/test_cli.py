@@ -326,3 +326,22 @@ def test_generate_and_grade_84_in_units_of_g(tmp_path):
     )
     status = {v["name"]: v["status"] for v in grade["verdicts"]}
     assert status == {"a1": "correct", "a4": "correct", "T_1-2": "correct", "T_3-4": "wrong"}
+
+
+def test_a_warm_solve_imports_no_solver_library(tmp_path, monkeypatch):
+    """With the key cached, solve needs neither sympy, scipy, numpy nor pint (it answers at once)."""
+    import subprocess
+    import sys
+
+    monkeypatch.setenv("DYNAGRADE_CACHE", str(tmp_path / "cache"))
+    assert run("solve", "8.1", "4").exit_code == 0  # fills the cache
+    code = (
+        "import sys\n"
+        "from typer.testing import CliRunner\n"
+        "from dynagrade.cli import app\n"
+        "res = CliRunner().invoke(app, ['solve', '8.1', '4'])\n"
+        "assert res.exit_code == 0 and 'α = 29.9663 deg' in res.output, res.output\n"
+        "print(sorted(m for m in ('sympy', 'scipy', 'numpy', 'pint') if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
