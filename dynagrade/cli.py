@@ -22,6 +22,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 from typer.core import TyperArgument, TyperCommand, TyperGroup
 
+from dynagrade.launch import SOLVE_JSON, SOLVE_TEXT
+
 if TYPE_CHECKING:
     from collections.abc import Callable
 
@@ -233,9 +235,9 @@ def solve(
     try:
         t, path = _variant_file(task, variant, file)
         if as_json:
-            text = t.text("solve-json", path, lambda: key_json_text(t.key_file(path)))
+            text = t.text(SOLVE_JSON, path, lambda: key_json_text(t.key_file(path)))
         else:
-            text = t.text("solve-text", path, lambda: key_text(t.key_file(path)))
+            text = t.text(SOLVE_TEXT, path, lambda: key_text(t.key_file(path)))
     except ValueError as exc:
         raise _fail(str(exc)) from exc
     typer.echo(text)
@@ -465,7 +467,7 @@ def demo(
 
 
 def main() -> None:
-    """Entry point of the console script."""
+    """Run the typer app (the console script is :func:`dynagrade.launch.main`)."""
     app()
 
 

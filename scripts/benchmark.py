@@ -1233,21 +1233,44 @@ def print_scene_summary(s: dict, rows82: list[dict]) -> None:
 # --------------------------------------------------------------------------- install and cache
 
 
-def _cli(args: list[str], cache: Path, *, jobs_env: dict[str, str] | None = None) -> float:
-    """Run ``dynagrade ARGS`` in a fresh interpreter; return its wall time (it must succeed)."""
-    env = {**os.environ, "DYNAGRADE_CACHE": str(cache), **(jobs_env or {})}
+CPU_SECONDS: list[float] = []
+"""CPU time (user + system) of every ``_cli`` child, its workers included, in call order."""
+
+
+def _cli(args: list[str], cache: Path) -> float:
+    """Run ``dynagrade ARGS`` in a fresh interpreter; return its wall time (it must succeed).
+
+    Its CPU time goes to :data:`CPU_SECONDS`: on a shared machine the wall time mostly measures
+    the queue for a core, the CPU time what the command itself costs.
+    """
+    import resource
+
+    env = {**os.environ, "DYNAGRADE_CACHE": str(cache)}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "dynagrade.cli", *args], env=env,
+    script = Path(sys.executable).with_name("dynagrade")  # the console script a user runs
+    proc = subprocess.run([str(script), *args], env=env,
                           capture_output=True, text=True, check=False)  # fmt: skip
     wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    CPU_SECONDS.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
     if proc.returncode != 0:
         raise RuntimeError(f"dynagrade {' '.join(args)}: {proc.stderr.strip()[-500:]}")
     return wall
 
 
 def _median_of(runs: int, fn: Callable[[], float]) -> dict:
-    times = [fn() for _ in range(runs)]
-    return {"runs_s": times, "median_s": statistics.median(times)}
+    """Median wall time of ``runs`` calls, and the median CPU time of the commands they ran."""
+    times, cpu = [], []
+    for _ in range(runs):
+        mark = len(CPU_SECONDS)
+        times.append(fn())
+        cpu.append(sum(CPU_SECONDS[mark:]))
+    return {
+        "runs_s": times,
+        "median_s": statistics.median(times),
+        "cpu_median_s": statistics.median(cpu),
+    }
 
 
 def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, float]]:
@@ -1298,13 +1321,20 @@ def install_figures(
     warm = tmp / "cache-warm"
 
     print("1/4 solve T 1 with a warm cache, per task ...", flush=True)
-    result["python_startup"] = _median_of(runs, lambda: _timed_python("pass"))
-    result["import_cli"] = _median_of(runs, lambda: _timed_python("import dynagrade.cli"))
+    result["python_startup"] = {
+        "median_s": statistics.median(_timed_python("pass") for _ in range(runs))
+    }
+    result["import_cli"] = {
+        "median_s": statistics.median(_timed_python("import dynagrade.cli") for _ in range(runs))
+    }
     solve = {}
     for task in tasks():
         _cli(["solve", task, "1"], warm)  # fills the cache
         solve[task] = _median_of(runs, lambda task=task: _cli(["solve", task, "1"], warm))
-        print(f"    {task}: {solve[task]['median_s']:.3f} s", flush=True)
+        print(
+            f"    {task}: {solve[task]['median_s']:.3f} s (CPU {solve[task]['cpu_median_s']:.3f} s)",
+            flush=True,
+        )
     result["solve_warm"] = solve
 
     print(f"2/4 generate of six tasks for {students} students, warm ...", flush=True)
@@ -1319,7 +1349,10 @@ def install_figures(
         runs, lambda: _cli([*args, "--out", str(tmp / f"class-{time.time_ns()}")], warm)
     )
     result["generate_warm"] = {**gen, "students": students, "first_run_s": cold_s}
-    print(f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s", flush=True)
+    print(
+        f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s (CPU {gen['cpu_median_s']:.2f} s)",
+        flush=True,
+    )
 
     which = check_tasks or [None]
     print(
@@ -1333,9 +1366,13 @@ def install_figures(
 
     for jobs in (1, 2):
         check[jobs] = _median_of(check_runs, lambda jobs=jobs: check_cold(jobs))
-        print(f"    -j {jobs}: {check[jobs]['median_s']:.1f} s", flush=True)
+        print(
+            f"    -j {jobs}: {check[jobs]['median_s']:.1f} s (CPU {check[jobs]['cpu_median_s']:.1f} s)",
+            flush=True,
+        )
     result["check_cold"] = {"tasks": check_tasks or "all", "j1": check[1], "j2": check[2],
-                            "speedup": check[1]["median_s"] / check[2]["median_s"]}  # fmt: skip
+                            "speedup": check[1]["median_s"] / check[2]["median_s"],
+                            "parallel_overhead": check[2]["cpu_median_s"] / check[1]["cpu_median_s"]}  # fmt: skip
 
     print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
     from dynagrade.batch import grade_folder
@@ -1352,22 +1389,27 @@ def install_figures(
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
     def libyaml() -> float:
+        CPU_SECONDS.append(-time.process_time())
         t0 = time.perf_counter()
         for f in files:
             with contextlib.suppress(yaml.YAMLError, UnicodeDecodeError):
                 yaml.load(f.read_bytes().decode("utf-8"), Loader=loader)  # CSafeLoader: safe
+        CPU_SECONDS[-1] += time.process_time()
         return time.perf_counter() - t0
 
     def folder_grade() -> float:
+        CPU_SECONDS.append(-time.process_time())
         t0 = time.perf_counter()
         grade_folder(folder, manifest, tmp / f"graded-{time.time_ns()}")
+        CPU_SECONDS[-1] += time.process_time()
         return time.perf_counter() - t0
 
     parse = _median_of(runs, libyaml)
     graded = _median_of(runs, folder_grade)
     result["grading"] = {
         "files": len(files), "libyaml_parse": parse, "grade_folder": graded,
-        "ratio": graded["median_s"] / parse["median_s"], "loader": loader.__name__,
+        "ratio": graded["median_s"] / parse["median_s"],
+        "cpu_ratio": graded["cpu_median_s"] / parse["cpu_median_s"], "loader": loader.__name__,
         "profile_s": _grading_profile(folder, manifest, tmp),
     }  # fmt: skip
     result["loadavg_at_end"] = os.getloadavg() if hasattr(os, "getloadavg") else None
@@ -1391,19 +1433,23 @@ def print_install(r: dict) -> None:
           f"load average {m['loadavg_at_start']} at the start, {r['loadavg_at_end']} at the end")  # fmt: skip
     print(f"python startup {r['python_startup']['median_s']:.3f} s, "
           f"import dynagrade.cli {r['import_cli']['median_s']:.3f} s")  # fmt: skip
-    print("| figure | median | target |")
-    print("|---|---|---|")
+    print("| figure | wall, median | CPU, median | target |")
+    print("|---|---|---|---|")
     for task, t in r["solve_warm"].items():
-        print(f"| `solve {task} 1`, warm cache | {t['median_s']:.3f} s | < 0.5 s |")
+        print(
+            f"| `solve {task} 1`, warm cache | {t['median_s']:.3f} s | {t['cpu_median_s']:.3f} s | < 0.5 s |"
+        )
     g = r["generate_warm"]
-    print(f"| `generate` 6 tasks × {g['students']} students, warm | {g['median_s']:.2f} s "
-          f"(first run {g['first_run_s']:.0f} s) | < 10 s |")  # fmt: skip
+    print(f"| `generate` 6 tasks × {g['students']} students, warm (first run {g['first_run_s']:.0f} s) "
+          f"| {g['median_s']:.2f} s | {g['cpu_median_s']:.2f} s | < 10 s |")  # fmt: skip
     c = r["check_cold"]
     print(f"| `check {c['tasks']}` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
-          f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | ≥ 1.8× |")  # fmt: skip
+          f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | {c['j1']['cpu_median_s']:.0f} s / "
+          f"{c['j2']['cpu_median_s']:.0f} s | ≥ 1.8× |")  # fmt: skip
     gr = r["grading"]
     print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
-          f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | ≤ 5× |")  # fmt: skip
+          f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | "
+          f"{gr['cpu_ratio']:.1f}× | ≤ 5× |")  # fmt: skip
     for label, secs in gr["profile_s"]:
         print(f"    {label}: {secs:.2f} s (profiled)")
 

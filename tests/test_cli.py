@@ -328,8 +328,8 @@ def test_generate_and_grade_84_in_units_of_g(tmp_path):
     assert status == {"a1": "correct", "a4": "correct", "T_1-2": "correct", "T_3-4": "wrong"}
 
 
-def test_a_warm_solve_imports_no_solver_library(tmp_path, monkeypatch):
-    """With the key cached, solve needs neither sympy, scipy, numpy nor pint (it answers at once)."""
+def test_a_warm_solve_imports_neither_typer_nor_a_solver_library(tmp_path, monkeypatch):
+    """The console script answers a cached solve before typer, sympy, scipy or pint load."""
     import subprocess
     import sys
 
@@ -337,11 +337,43 @@ def test_a_warm_solve_imports_no_solver_library(tmp_path, monkeypatch):
     assert run("solve", "8.1", "4").exit_code == 0  # fills the cache
     code = (
         "import sys\n"
-        "from typer.testing import CliRunner\n"
-        "from dynagrade.cli import app\n"
-        "res = CliRunner().invoke(app, ['solve', '8.1', '4'])\n"
-        "assert res.exit_code == 0 and 'α = 29.9663 deg' in res.output, res.output\n"
-        "print(sorted(m for m in ('sympy', 'scipy', 'numpy', 'pint') if m in sys.modules))\n"
+        "sys.argv = ['dynagrade', 'solve', '8.1', '4']\n"
+        "from dynagrade.launch import main\n"
+        "main()\n"
+        "print(sorted(m for m in ('typer', 'pydantic', 'sympy', 'scipy', 'numpy', 'pint')\n"
+        "             if m in sys.modules))\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
+    assert "α = 29.9663 deg" in out.stdout
+    assert out.stdout.strip().splitlines()[-1] == "[]"
+
+
+@pytest.mark.parametrize("json_flag", [[], ["--json"]])
+def test_the_launcher_prints_what_the_command_prints(tmp_path, monkeypatch, json_flag):
+    from dynagrade.launch import cached_solve
+
+    monkeypatch.setenv("DYNAGRADE_CACHE", str(tmp_path / "cache"))
+    assert cached_solve(["solve", "8.2", "3", *json_flag]) is None  # not cached yet: typer's job
+    res = run("solve", "8.2", "3", *json_flag)
+    assert cached_solve(["solve", "8.2", "3", *json_flag]) + "\n" == res.output
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        [],
+        ["tasks"],
+        ["solve", "8.1"],
+        ["solve", "8.1", "4", "--json", "--json"],
+        ["solve", "8.1", "4", "-h"],
+        ["solve", "--file", "v.yaml"],
+        ["--no-cache", "solve", "8.1", "4"],
+        ["solve", "9.9", "4"],
+        ["solve", "8.1", "99"],
+        ["solve", "8.1", "../8.2/v01"],
+    ],
+)
+def test_the_launcher_leaves_every_other_command_line_to_typer(argv):
+    from dynagrade.launch import cached_solve
+
+    assert cached_solve(argv) is None
