@@ -181,13 +181,36 @@ def test_grade_with_a_broken_manifest(tmp_path):
     assert res.exit_code == 2 and "manifest.json" in res.output and "not JSON" in res.output
 
 
-def test_demo_runs_the_whole_job(tmp_path):
+def test_demo_runs_the_whole_course(tmp_path):
     res = run("demo", "--out", str(tmp_path / "demo"))
     assert res.exit_code == 0, res.output
-    assert (tmp_path / "demo" / "results" / "gradebook.csv").is_file()
-    assert "rejected" in res.output and "graded" in res.output
-    rerun = run("demo", "--out", str(tmp_path / "demo"))
-    assert rerun.exit_code == 0
+    results = tmp_path / "demo" / "results"
+    assert f"report:      {results / 'report.html'}" in res.output
+    for task in ("8.1", "8.2", "8.3", "8.4", "8.5", "8.6"):
+        text = (results / f"gradebook-{task}.csv").read_text(encoding="utf-8")
+        rows = list(csv.DictReader(text.splitlines()))
+        assert len(rows) == 10 and {r["status"] for r in rows} >= {"graded", "rejected"}
+    for case in ("malformed YAML", "binary junk", "a hostile expression", "an unknown student",
+                 "nothing handed in", "misspelt answer names", "a duplicate", "a named mistake"):
+        assert case in res.output  # fmt: skip
+    # s04 (malformed 8.1) and s05 (binary 8.1) are told why, with their own template
+    for sid in ("s04", "s05"):
+        text = (results / "feedback" / f"{sid}.md").read_text(encoding="utf-8")
+        first = text[text.index("## Task 8.1") : text.index("## Task 8.2")]
+        assert "Not graded" in first and f'id: "{sid}"' in first
+    assert "did you mean" in (results / "feedback" / "s09.md").read_text(encoding="utf-8")
+    course = list(csv.DictReader((results / "gradebook.csv").read_text("utf-8").splitlines()))
+    assert course[7]["total %"] != "" and course[7]["notes"] == ""  # s08: one file, six tasks
+
+
+def test_demo_replaces_its_own_folder(tmp_path):
+    from dynagrade.demo import prepare
+
+    out = tmp_path / "demo"
+    prepare(out)
+    (out / "old.txt").write_text("from the last run")
+    prepare(out)
+    assert (out / ".dynagrade-demo").is_file() and not (out / "old.txt").exists()
 
 
 def test_demo_refuses_to_wipe_a_foreign_folder(tmp_path):
