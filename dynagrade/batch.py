@@ -232,7 +232,9 @@ class _Grader:
         known = owner.id in self.students
         assignment = self.assignments.get((owner.id or "", owner.task or ""))
         if known and owner.how:
-            reason += f" ({owner.how}: {owner.id}" + (f", task {owner.task})" if owner.task else ")")
+            reason += f" ({owner.how}: {owner.id}" + (
+                f", task {owner.task})" if owner.task else ")"
+            )
         return Grade(
             file=file,
             id=owner.id,
@@ -254,8 +256,7 @@ def _in_sheet_order(grade: Grade, assignment: Assignment) -> Grade:
 
 def _internal(file: str, error: Exception) -> str:
     return (
-        f"{file}: internal error while grading ({type(error).__name__}: {error}); "
-        "please report it"
+        f"{file}: internal error while grading ({type(error).__name__}: {error}); please report it"
     )
 
 
@@ -334,8 +335,19 @@ def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
     else:
         graded = grader.grade(entry.path, entry.file)
     return [
-        Row(g.status, g.reason, g.id, g.name, g.task, g.variant, g.file, g, roster=False,
-            names=names, modified=entry.modified)  # fmt: skip
+        Row(
+            g.status,
+            g.reason,
+            g.id,
+            g.name,
+            g.task,
+            g.variant,
+            g.file,
+            g,
+            roster=False,
+            names=names,
+            modified=entry.modified,
+        )
         for g, names in graded
     ]
 
@@ -428,7 +440,9 @@ def _write_outputs(
         written.append(path)
     _remove_stale(feedback_dir, set(feedback))
     dialect = gradebook.EXCEL if excel else gradebook.PLAIN
-    summary_rows = [reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade) for r in accounting]
+    summary_rows = [
+        reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade) for r in accounting
+    ]
     documents: list[tuple[str, str, str]] = [
         ("grades.json", _grades_json(rows), "utf-8"),
         (
@@ -446,7 +460,9 @@ def _write_outputs(
         text = gradebook.task_csv(manifest, task, rows, dialect)
         documents.append((f"gradebook-{task}.csv", text, dialect.encoding))
     documents.append(("moodle.csv", gradebook.moodle_csv(manifest, rows), "utf-8"))
-    documents.append(("gradebook.csv", gradebook.course_csv(manifest, rows, dialect), dialect.encoding))
+    documents.append(
+        ("gradebook.csv", gradebook.course_csv(manifest, rows, dialect), dialect.encoding)
+    )
     for name, text, encoding in documents:  # the course gradebook last: the one people import
         path = out / name
         _write_if_changed(path, text, encoding=encoding)
@@ -504,11 +520,13 @@ def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
             template = None if counted and counted.status == "graded" else _template(grader, a)
             sections.append(
                 reports.FeedbackTask(
-                    task=a.task, variant=a.variant,
+                    task=a.task,
+                    variant=a.variant,
                     counted=_feedback_file(counted) if counted else None,
                     others=tuple(_feedback_file(r) for r in others),
-                    template=template, labels=_labels(grader.manifest, a),
-                )  # fmt: skip
+                    template=template,
+                    labels=_labels(grader.manifest, a),
+                )
             )
         stray = [r for r in own if (r.id, r.task) not in grader.assignments]
         text = reports.feedback_markdown(

@@ -149,7 +149,8 @@ def grade(
     out: Annotated[Path | None, typer.Option("--out", help="results folder (for a folder)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the grade as JSON")] = False,
     excel: Annotated[
-        bool, typer.Option("--excel", help="gradebooks for Excel: UTF-8 with BOM, ';', decimal comma")
+        bool,
+        typer.Option("--excel", help="gradebooks for Excel: UTF-8 with BOM, ';', decimal comma"),
     ] = False,
 ) -> None:
     """Grade one answer file, or a folder of them (any layout) into gradebooks and a report."""

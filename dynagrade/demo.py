@@ -85,11 +85,11 @@ def mistaken_answers(key: AnswerKey) -> tuple[dict[str, str], str]:
             mistake, equations = sorted(a.mistakes.items())[0]
             answers[name] = "; ".join(equations)
             return answers, mistake
+    slips = (*SYMBOLIC_BASES, "", "deg", "rad", "1/s")  # no cm/m slip in these units
     for name, a in key.answers.items():
-        if isinstance(a, QuantityAnswer) and a.value and a.unit and a.unit not in SYMBOLIC_BASES:
-            if a.unit not in ("deg", "rad", "1/s"):
-                answers[name] = f"{100 * a.value:.4g} {a.unit}"
-                return answers, "cm-as-m"
+        if isinstance(a, QuantityAnswer) and a.value and a.unit not in slips:
+            answers[name] = f"{100 * a.value:.4g} {a.unit}"
+            return answers, "cm-as-m"
     return _partly(key), "none (the task has no mistake model here)"
 
 
@@ -137,7 +137,9 @@ def write_submissions(manifest: Manifest, folder: Path) -> list[str]:
         label = f"{a.id} task {a.task}"
         if i == ONE_FILE_STUDENT:
             one_file.append((a.task, a.variant, right_answers(key) if j else _partly(key)))
-            cases.append(f"{label}: in one file with all tasks ({'right' if j else 'partly right'})")
+            cases.append(
+                f"{label}: in one file with all tasks ({'right' if j else 'partly right'})"
+            )
             continue
         case = CASES[(i + j) % len(CASES)]
         path = _path(folder, i, a)

@@ -318,9 +318,11 @@ def _write_key(out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet
 
     blocks = [
         sheets.key_entry(
-            built[key_id(e.task, e.variant)].key, built[key_id(e.task, e.variant)].data,
-            student_id=e.id, student_name=e.name,
-        )  # fmt: skip
+            built[key_id(e.task, e.variant)].key,
+            built[key_id(e.task, e.variant)].data,
+            student_id=e.id,
+            student_name=e.name,
+        )
         for e in entries
     ]
     overview = key_overview(entries, built)

@@ -173,7 +173,11 @@ def moodle_csv(manifest: Manifest, rows: Sequence[Row]) -> str:
     writer, buffer = _writer(PLAIN)
     emails = any(a.email for a in manifest.students)
     writer.writerow(
-        ["ID number", *(["Email address"] if emails else []), *(f"Task {t}" for t in manifest.tasks)]
+        [
+            "ID number",
+            *(["Email address"] if emails else []),
+            *(f"Task {t}" for t in manifest.tasks),
+        ]
     )
     for s in student_totals(manifest, rows):
         cells = [_cell(s.id), *([_cell(s.email)] if emails else [])]

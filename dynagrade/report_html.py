@@ -76,7 +76,9 @@ class TaskStats:
         return sum(self.percents) / len(self.percents) if self.percents else None
 
 
-def task_stats(manifest: Manifest, task: str, rows: Sequence[Row], accounting: Sequence[Row]) -> TaskStats:
+def task_stats(
+    manifest: Manifest, task: str, rows: Sequence[Row], accounting: Sequence[Row]
+) -> TaskStats:
     """Compute what the report shows of ``task`` from the batch's rows."""
     own = [r for r in rows if r.roster and r.task == task]
     status = Counter(r.status for r in own)
@@ -91,7 +93,9 @@ def task_stats(manifest: Manifest, task: str, rows: Sequence[Row], accounting: S
     answers = []
     for name in answer_names(manifest, task):
         verdicts = [v for r in graded if r.grade for v in r.grade.verdicts if v.name == name]
-        answers.append(AnswerRate(name, len(verdicts), sum(v.status == "correct" for v in verdicts)))
+        answers.append(
+            AnswerRate(name, len(verdicts), sum(v.status == "correct" for v in verdicts))
+        )
     mistakes = Counter(
         v.mistake for r in graded if r.grade for v in r.grade.verdicts if v.mistake is not None
     )
@@ -162,10 +166,10 @@ def distribution_svg(stats: TaskStats) -> str:
 
 
 def answers_svg(stats: TaskStats) -> str:
-    """Horizontal bars: the success rate of each answer."""
-    figure, axes = _figure(height=0.5 + 0.3 * max(1, len(stats.answers)))
-    names = [a.name for a in stats.answers][::-1]
-    axes.barh(names, [a.rate for a in stats.answers][::-1], color=_ACCENT, edgecolor=_INK)
+    """Horizontal bars: the success rate of each answer some graded sheet asks."""
+    asked = [a for a in stats.answers if a.asked][::-1]
+    figure, axes = _figure(height=0.6 + 0.28 * max(1, len(asked)))
+    axes.barh([a.name for a in asked], [a.rate for a in asked], color=_ACCENT, edgecolor=_INK)
     axes.set_xlim(0, 100)
     axes.set_xlabel("correct (%)", fontsize=8)
     axes.set_title("success rate per answer", fontsize=9)
@@ -177,7 +181,8 @@ def variants_svg(stats: TaskStats) -> str:
     figure, axes = _figure(width=max(4.2, 0.35 * len(stats.variants) + 1.5))
     labels = [v.variant for v in stats.variants]
     colours = [_FLAG if v.flagged else _ACCENT for v in stats.variants]
-    axes.bar(labels, [v.mean for v in stats.variants], color=colours, edgecolor=_INK)
+    axes.bar(labels, [v.mean for v in stats.variants], width=0.6, color=colours, edgecolor=_INK)
+    axes.set_xlim(-0.75, max(len(labels), 3) - 0.25)
     if stats.mean is not None:
         axes.axhline(stats.mean, color=_INK, linestyle="--", linewidth=0.8)
     axes.set_ylim(0, 100)
@@ -208,22 +213,26 @@ def render(manifest: Manifest, rows: Sequence[Row], accounting: Sequence[Row]) -
             }
         tasks.append({"stats": stats, "plots": plots})
     files = [r for r in accounting if r.file is not None]
-    status = Counter(r.status for r in accounting)
+    status: Counter[str] = Counter(r.status for r in accounting)
     stray = [
         (r.file, reports.strip_source(r.reason, r.file))
         for r in files
         if r.task not in manifest.tasks and r.status == "rejected"
     ]
-    return environment().get_template("report.html.j2").render(
-        course=_course(),
-        tasks=tasks,
-        files=len(files),
-        students=len({a.id for a in manifest.students}),
-        status={s: status.get(s, 0) for s in reports.ROW_STATUSES},
-        stray=stray,
-        flag_below=FLAG_BELOW,
-        number=reports.number,
-        fmt=lambda value: f"{value:.1f}",
+    return (
+        environment()
+        .get_template("report.html.j2")
+        .render(
+            course=_course(),
+            tasks=tasks,
+            files=len(files),
+            students=len({a.id for a in manifest.students}),
+            status={s: status.get(s, 0) for s in reports.ROW_STATUSES},
+            stray=stray,
+            flag_below=FLAG_BELOW,
+            number=reports.number,
+            fmt=lambda value: f"{value:.1f}",
+        )
     )
 
 

@@ -113,7 +113,11 @@ def feedback_markdown(
         lines += ["## Files that belong to none of your tasks", ""]
         for entry in stray:
             lines += [f"- {code(entry.file)}: {md(strip_source(entry.grade.reason, entry.file))}"]
-        lines += ["", "Write the task and variant your sheet gives (see the answer files above).", ""]
+        lines += [
+            "",
+            "Write the task and variant your sheet gives (see the answer files above).",
+            "",
+        ]
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
@@ -132,7 +136,9 @@ def _feedback_task(section: FeedbackTask) -> list[str]:
             "",
         ]
     if section.template is not None:
-        fence = "`" * max(3, max((len(m) for m in re.findall(r"`+", section.template)), default=0) + 1)
+        fence = "`" * max(
+            3, max((len(m) for m in re.findall(r"`+", section.template)), default=0) + 1
+        )
         lines += [
             "A valid answer file for this task looks like this (your own template):",
             "",
@@ -192,7 +198,9 @@ def _feedback_verdict(
     if verdict.status != "correct":
         lines.append(f"- {md(verdict.message)}")
     for guess in guesses or ():
-        lines.append(f"- you wrote an answer named {code(guess)}: did you mean {code(verdict.name)}?")
+        lines.append(
+            f"- you wrote an answer named {code(guess)}: did you mean {code(verdict.name)}?"
+        )
     if verdict.mistake is not None:
         lines.append(f"- likely mistake: {md(verdict.mistake)}")
     lines += [f"- score: {number(verdict.score)} / {number(verdict.weight)}", ""]

@@ -131,9 +131,7 @@ def render_sheet(
     return render_sheets([sheet], fmt=fmt)
 
 
-def render_key(
-    entries: Sequence[KeyEntry], *, fmt: Format, overview: Sequence[object] = ()
-) -> str:
+def render_key(entries: Sequence[KeyEntry], *, fmt: Format, overview: Sequence[object] = ()) -> str:
     """Render the answer key: an overview table (``overview`` rows, see
     :class:`dynagrade.generate.KeyOverviewRow`), then one section per student, answers and steps.
     """

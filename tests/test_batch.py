@@ -7,6 +7,7 @@ import hashlib
 import io
 import json
 import os
+import re
 import stat
 from pathlib import Path
 
@@ -481,3 +482,97 @@ def test_g10_passes_under_the_default_tolerance(tmp_path: Path) -> None:
     path.write_bytes(_answers("s3", f"{TAU_G10} s", "1.25 m"))
     grade = grade_file(path, _manifest(Tolerance()))
     assert grade.verdicts[0].status == "correct"
+
+
+# --------------------------------------------------------------------------- names, owners, several tasks
+
+
+@pytest.mark.parametrize(
+    ("written", "answers", "renamed", "suggested", "ignored"),
+    [
+        ({"tau": "1", "h": "2"}, {"tau", "h"}, (), (), ()),
+        ({"Tau": "1", "H": "2"}, {"tau", "h"}, (("Tau", "tau"), ("H", "h")), (), ()),
+        # both tau and Tau: Tau is not renamed onto an answer already given
+        ({"tau": "1", "Tau": "2"}, {"tau"}, (), (), ("Tau",)),
+        # two spellings of tau: ambiguous, neither is renamed; both are close to tau
+        ({"TAU": "1", "Tau": "2"}, set(), (), (("TAU", "tau"), ("Tau", "tau")), ("TAU", "Tau")),
+        ({"tua": "1"}, set(), (), (("tua", "tau"),), ("tua",)),
+        ({"speed": "1"}, set(), (), (), ("speed",)),
+    ],
+)
+def test_answer_names_are_matched(
+    written: dict[str, str],
+    answers: set[str],
+    renamed: tuple[tuple[str, str], ...],
+    suggested: tuple[tuple[str, str], ...],
+    ignored: tuple[str, ...],
+) -> None:
+    from dynagrade.batch import match_names
+    from dynagrade.models import Submission
+
+    sub = Submission(id="s1", task="8.1", variant="4", answers=written)
+    matched, names = match_names(sub, _key("4"))
+    assert set(matched.answers) & {"tau", "h"} == answers
+    assert (names.renamed, names.suggested, names.ignored) == (renamed, suggested, ignored)
+
+
+def test_misspelt_names_reach_the_student(tmp_path: Path) -> None:
+    (tmp_path / "in").mkdir()
+    (tmp_path / "in" / "s1.yaml").write_bytes(
+        b'id: "s1"\ntask: "8.1"\nvariant: 4\nanswers:\n  Tau: 2.5 s\n  hh: 1.25 m\n  zzz: 1\n'
+    )
+    result = grade_folder(tmp_path / "in", _manifest(), tmp_path / "out")
+    grade = result.row_for("s1.yaml").grade
+    assert grade is not None and [v.status for v in grade.verdicts] == ["correct", "missing"]
+    assert "'Tau' read as 'tau'" in grade.reason and "did you mean 'h'?" in grade.reason
+    text = (tmp_path / "out" / "feedback" / "s1.md").read_text("utf-8")
+    assert "read from `Tau`" in text and "did you mean `h`?" in text
+    assert "ignored: `zzz`" in text
+
+
+def test_a_refused_file_still_reaches_its_student(tmp_path: Path) -> None:
+    folder = tmp_path / "in"
+    (folder / "8.1").mkdir(parents=True)
+    (folder / "malformed.yaml").write_bytes(b'id: "s1"\ntask: "8.1"\nvariant: 4\nanswers: [\n')
+    (folder / "8.1" / "s2.yaml").write_bytes(bytes(range(256)))  # binary, named after s2
+    (folder / "s3.yaml").write_bytes(b'id: "s3"\ntask: "8.1"\nvariant: 4\nextra: 1\nanswers: {}\n')
+    (folder / "s4.yaml").write_bytes(b'id: "s4"\ntask: "8.2"\nvariant: 4\nanswers: {}\n')
+    result = grade_folder(folder, _manifest(), tmp_path / "out")
+    roster = {row.id: row for row in result.rows if row.roster}
+    for sid, file in (("s1", "malformed.yaml"), ("s2", "8.1/s2.yaml"), ("s3", "s3.yaml")):
+        assert roster[sid].status == "rejected" and roster[sid].file == file
+        text = (tmp_path / "out" / "feedback" / f"{sid}.md").read_text("utf-8")
+        assert "Not graded" in text and f'id: "{sid}"' in text and 'variant: "4"' in text
+        assert "  tau:   # τ, time on AB, in s" in text  # their own template
+    assert "told by the file's name and folder: s2, task 8.1" in roster["s2"].reason
+    # a task that was not assigned: the student is told, the task stays missing
+    assert roster["s4"].status == "missing"
+    assert "not assigned to s4 (assigned: 8.1)" in result.row_for("s4.yaml").reason
+    text = (tmp_path / "out" / "feedback" / "s4.md").read_text("utf-8")
+    assert "none of your tasks" in text and "No file for this task" in text
+
+
+def test_one_file_may_carry_several_tasks(tmp_path: Path) -> None:
+    from dynagrade.grading.grade import SubmissionRejected, read_submissions_with_notes
+
+    text = b'id: "s1"\ntasks:\n  "8.1": {variant: 4, answers: {tau: 2.5 s}}\n  "8.2": {variant: 1, answers: {}}\n'
+    subs, _ = read_submissions_with_notes(text, source="all.yaml")
+    assert [(s.id, s.task, s.variant, s.answers) for s in subs] == [
+        ("s1", "8.1", "4", {"tau": "2.5 s"}),
+        ("s1", "8.2", "1", {}),
+    ]
+    for bad, reason in (
+        (b'id: "s1"\ntasks: {}\n', "'tasks' must map each task"),
+        (b'tasks: {"8.1": {variant: 4, answers: {}}}\n', "missing key 'id'"),
+        (b'id: "s1"\ntask: "8.1"\ntasks: {}\n', "unknown key 'task'"),
+        (b'id: "s1"\ntasks: {"8.1": {variant: 4}}\n', "tasks.8.1: missing key 'answers'"),
+        (b'id: "s1"\ntasks: {"8.1": {variant: 4, answers: {}, x: 1}}\n', "unknown key 'x'"),
+        (b'id: "s1"\ntasks: {"8.1": [1]}\n', "must be a mapping of variant, answers"),
+    ):
+        with pytest.raises(SubmissionRejected, match=re.escape(reason)):
+            read_submissions_with_notes(bad, source="all.yaml")
+    (tmp_path / "in").mkdir()
+    (tmp_path / "in" / "all.yaml").write_bytes(text)
+    result = grade_folder(tmp_path / "in", _manifest(), tmp_path / "out")
+    assert result.row_for("all.yaml", "8.1").status == "graded"
+    assert "not assigned to s1" in result.row_for("all.yaml", "8.2").reason

@@ -190,9 +190,17 @@ def test_demo_runs_the_whole_course(tmp_path):
         text = (results / f"gradebook-{task}.csv").read_text(encoding="utf-8")
         rows = list(csv.DictReader(text.splitlines()))
         assert len(rows) == 10 and {r["status"] for r in rows} >= {"graded", "rejected"}
-    for case in ("malformed YAML", "binary junk", "a hostile expression", "an unknown student",
-                 "nothing handed in", "misspelt answer names", "a duplicate", "a named mistake"):
-        assert case in res.output  # fmt: skip
+    for case in (
+        "malformed YAML",
+        "binary junk",
+        "a hostile expression",
+        "an unknown student",
+        "nothing handed in",
+        "misspelt answer names",
+        "a duplicate",
+        "a named mistake",
+    ):
+        assert case in res.output
     # s04 (malformed 8.1) and s05 (binary 8.1) are told why, with their own template
     for sid in ("s04", "s05"):
         text = (results / "feedback" / f"{sid}.md").read_text(encoding="utf-8")

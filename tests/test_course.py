@@ -49,7 +49,10 @@ def _files(folder: Path) -> dict[str, tuple[bytes, int]]:
     for sub in ("sheets", "answers", "figures"):
         for path in sorted((folder / sub).rglob("*")):
             if path.is_file():
-                out[path.relative_to(folder).as_posix()] = (path.read_bytes(), path.stat().st_mtime_ns)
+                out[path.relative_to(folder).as_posix()] = (
+                    path.read_bytes(),
+                    path.stat().st_mtime_ns,
+                )
     return out
 
 
@@ -224,7 +227,9 @@ def _num(text: str, excel: bool) -> float:
     return float(text)
 
 
-def test_every_row_of_every_task_gradebook(course: Course, graded: tuple[Path, BatchResult]) -> None:
+def test_every_row_of_every_task_gradebook(
+    course: Course, graded: tuple[Path, BatchResult]
+) -> None:
     out, result = graded
     excel = out.name == "out-flat"
     m = course.manifest
@@ -267,7 +272,9 @@ def test_every_row_of_every_task_gradebook(course: Course, graded: tuple[Path, B
             assert _num(row["percent"], excel) == pytest.approx(100 * score / best, abs=0.05)
 
 
-def test_every_row_of_the_course_gradebook(course: Course, graded: tuple[Path, BatchResult]) -> None:
+def test_every_row_of_the_course_gradebook(
+    course: Course, graded: tuple[Path, BatchResult]
+) -> None:
     out, _ = graded
     excel = out.name == "out-flat"
     m = course.manifest

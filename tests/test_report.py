@@ -49,10 +49,14 @@ def _manifest() -> Manifest:
         for task, variants in VARIANTS.items()
         for k, v in enumerate(variants)
     }
-    return Manifest(dynagrade="t", seed=0, tasks=tuple(VARIANTS), students=tuple(students), keys=keys)
+    return Manifest(
+        dynagrade="t", seed=0, tasks=tuple(VARIANTS), students=tuple(students), keys=keys
+    )
 
 
-def _write(folder: Path, sid: str, task: str, variant: str, tau: float, h: float, name: str) -> None:
+def _write(
+    folder: Path, sid: str, task: str, variant: str, tau: float, h: float, name: str
+) -> None:
     path = folder / task / name
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(

@@ -173,7 +173,9 @@ def read_submissions_with_notes(
             raise SubmissionRejected(f"{where} must be a mapping of variant, answers")
         for key in entry:
             if key not in TASK_KEYS:
-                raise SubmissionRejected(f"{where}: unknown key {str(key)!r} (expected variant, answers)")
+                raise SubmissionRejected(
+                    f"{where}: unknown key {str(key)!r} (expected variant, answers)"
+                )
         missing = [key for key in TASK_KEYS if key not in entry]
         if missing:
             raise SubmissionRejected(f"{where}: missing key {missing[0]!r}")
