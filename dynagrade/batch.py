@@ -441,7 +441,7 @@ def _write_outputs(
     _remove_stale(feedback_dir, set(feedback))
     dialect = gradebook.EXCEL if excel else gradebook.PLAIN
     summary_rows = [
-        reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade) for r in accounting
+        reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade, r.task) for r in accounting
     ]
     documents: list[tuple[str, str, str]] = [
         ("grades.json", _grades_json(rows), "utf-8"),
@@ -450,7 +450,7 @@ def _write_outputs(
             reports.summary_markdown(
                 summary_rows,
                 roster_size=len(grader.students),
-                answer_names=gradebook.answer_names(manifest),
+                answer_names={t: gradebook.answer_names(manifest, t) for t in manifest.tasks},
             ),
             "utf-8",
         ),

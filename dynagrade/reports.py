@@ -219,19 +219,21 @@ class SummaryRow:
     id: str | None
     file: str | None
     grade: Grade | None
+    task: str | None = None
 
 
 def summary_markdown(
     rows: Sequence[SummaryRow],
     *,
     roster_size: int,
-    answer_names: Sequence[str],
+    answer_names: Mapping[str, Sequence[str]],
 ) -> str:
     """Return the instructor's summary of a batch.
 
-    ``rows`` are the accounting rows: one per file, then one per missing student (so every count
-    adds up to the number of files plus the missing students).  Score statistics use the rows
-    whose status is ``graded``: duplicates are left out until the instructor picks one.
+    ``rows`` are the accounting rows: one per file and task, then one per missing task of a
+    student (so every count adds up).  ``answer_names`` maps each task to its answer names in
+    the sheets' order.  Score statistics use the rows whose status is ``graded``: a duplicate
+    that does not count is left out.
     """
     files = [row for row in rows if row.file is not None]
     counts = Counter(row.status for row in rows)
@@ -249,7 +251,8 @@ def summary_markdown(
     lines.append("")
     graded = [row.grade for row in rows if row.status == "graded" and row.grade is not None]
     lines += _scores(graded)
-    lines += _answer_rates(graded, answer_names)
+    for task, names in answer_names.items():
+        lines += _answer_rates([g for g in graded if g.task == task], names, task)
     lines += _mistakes(graded)
     lines += _listing(
         "Rejected files",
@@ -257,14 +260,16 @@ def summary_markdown(
         "none",
     )
     lines += _listing(
-        "Duplicates (the instructor decides which file counts)",
+        "Duplicates (not counted: a later file for the same task counts)",
         [row for row in files if row.status == "duplicate"],
         "none",
     )
     missing = [row for row in rows if row.status == "missing"]
-    lines += ["## Missing students", ""]
+    lines += ["## Missing (a student's task without a file)", ""]
     if missing:
-        lines += [f"- {md(row.id)}" for row in missing]
+        lines += [
+            f"- {md(row.id)}" + (f" (task {md(row.task)})" if row.task else "") for row in missing
+        ]
     else:
         lines.append("none")
     lines.append("")
@@ -289,13 +294,13 @@ def _scores(graded: Sequence[Grade]) -> list[str]:
     return [*lines, ""]
 
 
-def _answer_rates(graded: Sequence[Grade], answer_names: Sequence[str]) -> list[str]:
+def _answer_rates(graded: Sequence[Grade], answer_names: Sequence[str], task: str) -> list[str]:
     tally: dict[str, Counter[str]] = {name: Counter() for name in answer_names}
     for grade in graded:
         for verdict in grade.verdicts:
             tally.setdefault(verdict.name, Counter())[verdict.status] += 1
     lines = [
-        "## Answers",
+        f"## Answers of task {md(task)}",
         "",
         "| answer | correct rate | correct | wrong | invalid | missing |",
         "| --- | ---: | ---: | ---: | ---: | ---: |",

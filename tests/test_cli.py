@@ -166,6 +166,19 @@ def test_grade_one_file_and_a_folder(assignment, tmp_path):
     assert "report.html" in res.output
 
 
+def test_grade_one_file_of_several_tasks(assignment, tmp_path):
+    _, _, out = assignment
+    manifest = json.loads((out / "manifest.json").read_text())
+    key4 = manifest["keys"]["8.1/4"]["answers"]
+    sub = tmp_path / "all.yaml"
+    sub.write_text('id: "a1"\ntasks:\n  "8.1":\n    variant: "4"\n    answers:\n'
+                   f'      alpha: "{key4["alpha"]["value"]:.4g} deg"\n', encoding="utf-8")  # fmt: skip
+    res = run("grade", str(sub), "--manifest", str(out / "manifest.json"), "--json")
+    assert res.exit_code == 0, res.output
+    grade = json.loads(res.output)
+    assert grade["task"] == "8.1" and grade["score"] == 1 and grade["max_score"] == 2
+
+
 def test_grade_folder_needs_out(assignment, tmp_path):
     _, _, out = assignment
     res = runner.invoke(app, ["grade", str(tmp_path), "--manifest", str(out / "manifest.json")])

@@ -348,3 +348,12 @@ def test_outputs_follow_the_umask(course: Course, tmp_path: Path) -> None:
 
 def test_a_manifest_from_a_folder_is_the_one_written(course: Course) -> None:
     assert load_manifest(course.folder / "manifest.json") == course.manifest
+
+
+def test_an_untouched_template_is_graded_not_refused(course: Course) -> None:
+    from dynagrade.batch import grade_file_tasks
+
+    for task in TASKS:
+        (grade,) = grade_file_tasks(course.folder / "answers" / task / "s02.yaml", course.manifest)
+        assert grade.status == "graded", grade.reason
+        assert grade.score == 0 and {v.status for v in grade.verdicts} == {"missing"}
