@@ -143,10 +143,14 @@ def _svg(figure: object) -> str:
     return text[text.index("<svg") :]  # inline: no XML declaration or DOCTYPE
 
 
-def _figure(width: float = 4.2, height: float = 2.4):  # type: ignore[no-untyped-def]
+def _figure(width: float = 4.2, height: float = 2.4, left: float = 0.5):  # type: ignore[no-untyped-def]
+    """A figure with fixed margins in inches (a layout engine would draw it twice: 2x slower)."""
     from matplotlib.figure import Figure
 
-    figure = Figure(figsize=(width, height), layout="constrained")
+    figure = Figure(figsize=(width, height))
+    figure.subplots_adjust(
+        left=left / width, right=1 - 0.15 / width, bottom=0.5 / height, top=1 - 0.3 / height
+    )
     axes = figure.add_subplot()
     axes.spines[["top", "right"]].set_visible(False)
     axes.tick_params(labelsize=8)
@@ -168,7 +172,8 @@ def distribution_svg(stats: TaskStats) -> str:
 def answers_svg(stats: TaskStats) -> str:
     """Horizontal bars: the success rate of each answer some graded sheet asks."""
     asked = [a for a in stats.answers if a.asked][::-1]
-    figure, axes = _figure(height=0.6 + 0.28 * max(1, len(asked)))
+    longest = max((len(a.name) for a in asked), default=1)
+    figure, axes = _figure(height=0.9 + 0.22 * max(1, len(asked)), left=0.25 + 0.07 * longest)
     axes.barh([a.name for a in asked], [a.rate for a in asked], color=_ACCENT, edgecolor=_INK)
     axes.set_xlim(0, 100)
     axes.set_xlabel("correct (%)", fontsize=8)
