@@ -357,3 +357,20 @@ def test_an_untouched_template_is_graded_not_refused(course: Course) -> None:
         (grade,) = grade_file_tasks(course.folder / "answers" / task / "s02.yaml", course.manifest)
         assert grade.status == "graded", grade.reason
         assert grade.score == 0 and {v.status for v in grade.verdicts} == {"missing"}
+
+
+def test_new_students_get_the_tasks_named_and_a_rerun_changes_nothing(tmp_path: Path) -> None:
+    roster = tmp_path / "r.csv"
+    roster.write_text("id,name\na,A\nb,B\n", encoding="utf-8")
+    folder = tmp_path / "c"
+    first = generate([ADDED], roster, folder, seed=3)
+    text = (folder / "manifest.json").read_bytes()
+    sheets = _files(folder)
+    assert generate([ADDED], roster, folder, seed=3) == first  # a re-run: same manifest ...
+    assert (folder / "manifest.json").read_bytes() == text
+    assert _files(folder) == sheets  # ... and no sheet rewritten
+    roster.write_text("id,name\na,A\nb,B\nc,C\n", encoding="utf-8")
+    grown = generate([ADDED], roster, folder, seed=3)
+    assert grown.students[:2] == first.students and grown.students[2].id == "c"
+    assert (folder / "answers" / ADDED / "c.yaml").is_file()
+    assert _files(folder).items() >= sheets.items()
