@@ -277,6 +277,19 @@ def test_grade_one_file_and_a_folder(assignment, tmp_path):
     assert "report.html" in res.output
 
 
+def test_grade_one_file_of_several_tasks(assignment, tmp_path):
+    _, _, out = assignment
+    manifest = json.loads((out / "manifest.json").read_text())
+    key4 = manifest["keys"]["8.1/4"]["answers"]
+    sub = tmp_path / "all.yaml"
+    sub.write_text('id: "a1"\ntasks:\n  "8.1":\n    variant: "4"\n    answers:\n'
+                   f'      alpha: "{key4["alpha"]["value"]:.4g} deg"\n', encoding="utf-8")  # fmt: skip
+    res = run("grade", str(sub), "--manifest", str(out / "manifest.json"), "--json")
+    assert res.exit_code == 0, res.output
+    grade = json.loads(res.output)
+    assert grade["task"] == "8.1" and grade["score"] == 1 and grade["max_score"] == 2
+
+
 def test_grade_folder_needs_out(assignment, tmp_path):
     _, _, out = assignment
     res = runner.invoke(app, ["grade", str(tmp_path), "--manifest", str(out / "manifest.json")])
@@ -292,13 +305,44 @@ def test_grade_with_a_broken_manifest(tmp_path):
     assert res.exit_code == 2 and "manifest.json" in res.output and "not JSON" in res.output
 
 
-def test_demo_runs_the_whole_job(tmp_path):
+def test_demo_runs_the_whole_course(tmp_path):
     res = run("demo", "--out", str(tmp_path / "demo"))
     assert res.exit_code == 0, res.output
-    assert (tmp_path / "demo" / "results" / "gradebook.csv").is_file()
-    assert "rejected" in res.output and "graded" in res.output
-    rerun = run("demo", "--out", str(tmp_path / "demo"))
-    assert rerun.exit_code == 0
+    results = tmp_path / "demo" / "results"
+    assert f"report:      {results / 'report.html'}" in res.output
+    for task in ("8.1", "8.2", "8.3", "8.4", "8.5", "8.6"):
+        text = (results / f"gradebook-{task}.csv").read_text(encoding="utf-8")
+        rows = list(csv.DictReader(text.splitlines()))
+        assert len(rows) == 10 and {r["status"] for r in rows} >= {"graded", "rejected"}
+    for case in (
+        "malformed YAML",
+        "binary junk",
+        "a hostile expression",
+        "an unknown student",
+        "nothing handed in",
+        "misspelt answer names",
+        "a duplicate",
+        "a named mistake",
+    ):
+        assert case in res.output
+    # s04 (malformed 8.1) and s05 (binary 8.1) are told why, with their own template
+    for sid in ("s04", "s05"):
+        text = (results / "feedback" / f"{sid}.md").read_text(encoding="utf-8")
+        first = text[text.index("## Task 8.1") : text.index("## Task 8.2")]
+        assert "Not graded" in first and f'id: "{sid}"' in first
+    assert "did you mean" in (results / "feedback" / "s09.md").read_text(encoding="utf-8")
+    course = list(csv.DictReader((results / "gradebook.csv").read_text("utf-8").splitlines()))
+    assert course[7]["total %"] != "" and course[7]["notes"] == ""  # s08: one file, six tasks
+
+
+def test_demo_replaces_its_own_folder(tmp_path):
+    from dynagrade.demo import prepare
+
+    out = tmp_path / "demo"
+    prepare(out)
+    (out / "old.txt").write_text("from the last run")
+    prepare(out)
+    assert (out / ".dynagrade-demo").is_file() and not (out / "old.txt").exists()
 
 
 def test_demo_refuses_to_wipe_a_foreign_folder(tmp_path):

@@ -49,7 +49,10 @@ def _files(folder: Path) -> dict[str, tuple[bytes, int]]:
     for sub in ("sheets", "answers", "figures"):
         for path in sorted((folder / sub).rglob("*")):
             if path.is_file():
-                out[path.relative_to(folder).as_posix()] = (path.read_bytes(), path.stat().st_mtime_ns)
+                out[path.relative_to(folder).as_posix()] = (
+                    path.read_bytes(),
+                    path.stat().st_mtime_ns,
+                )
     return out
 
 
@@ -224,7 +227,9 @@ def _num(text: str, excel: bool) -> float:
     return float(text)
 
 
-def test_every_row_of_every_task_gradebook(course: Course, graded: tuple[Path, BatchResult]) -> None:
+def test_every_row_of_every_task_gradebook(
+    course: Course, graded: tuple[Path, BatchResult]
+) -> None:
     out, result = graded
     excel = out.name == "out-flat"
     m = course.manifest
@@ -267,7 +272,9 @@ def test_every_row_of_every_task_gradebook(course: Course, graded: tuple[Path, B
             assert _num(row["percent"], excel) == pytest.approx(100 * score / best, abs=0.05)
 
 
-def test_every_row_of_the_course_gradebook(course: Course, graded: tuple[Path, BatchResult]) -> None:
+def test_every_row_of_the_course_gradebook(
+    course: Course, graded: tuple[Path, BatchResult]
+) -> None:
     out, _ = graded
     excel = out.name == "out-flat"
     m = course.manifest
@@ -341,3 +348,29 @@ def test_outputs_follow_the_umask(course: Course, tmp_path: Path) -> None:
 
 def test_a_manifest_from_a_folder_is_the_one_written(course: Course) -> None:
     assert load_manifest(course.folder / "manifest.json") == course.manifest
+
+
+def test_an_untouched_template_is_graded_not_refused(course: Course) -> None:
+    from dynagrade.batch import grade_file_tasks
+
+    for task in TASKS:
+        (grade,) = grade_file_tasks(course.folder / "answers" / task / "s02.yaml", course.manifest)
+        assert grade.status == "graded", grade.reason
+        assert grade.score == 0 and {v.status for v in grade.verdicts} == {"missing"}
+
+
+def test_new_students_get_the_tasks_named_and_a_rerun_changes_nothing(tmp_path: Path) -> None:
+    roster = tmp_path / "r.csv"
+    roster.write_text("id,name\na,A\nb,B\n", encoding="utf-8")
+    folder = tmp_path / "c"
+    first = generate([ADDED], roster, folder, seed=3)
+    text = (folder / "manifest.json").read_bytes()
+    sheets = _files(folder)
+    assert generate([ADDED], roster, folder, seed=3) == first  # a re-run: same manifest ...
+    assert (folder / "manifest.json").read_bytes() == text
+    assert _files(folder) == sheets  # ... and no sheet rewritten
+    roster.write_text("id,name\na,A\nb,B\nc,C\n", encoding="utf-8")
+    grown = generate([ADDED], roster, folder, seed=3)
+    assert grown.students[:2] == first.students and grown.students[2].id == "c"
+    assert (folder / "answers" / ADDED / "c.yaml").is_file()
+    assert _files(folder).items() >= sheets.items()
