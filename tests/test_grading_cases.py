@@ -205,7 +205,7 @@ CASES = [
         _file("  v_C: exp(exp(exp(1000))) m/s\n  tau: 2 s\n"),
         "graded",
         "v_C=invalid/too-large",
-    ),  # fmt: skip
+    ),
     Case(
         KEY, _file("  v_C: exp(exp(exp(1000))) m/s\n  tau: 2 s\n"), "graded", "tau=correct/correct"
     ),
@@ -219,7 +219,7 @@ CASES = [
         "graded",
         "v_C=correct/correct",
         "answer names matched ignoring case: V_C → v_C, Tau → tau",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         _file("  v_C: 9.84 m/s\n  v_C: 12 m/s\n"),
@@ -231,20 +231,20 @@ CASES = [
         _file(GOOD_ANSWERS, 'id: s1\nid: s2\ntask: "8.1"\nvariant: 17\n'),
         "rejected",
         "key 'id' is given twice",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         codecs.BOM_UTF16_LE + _file(GOOD_ANSWERS).decode().encode("utf-16-le"),
         "graded",
         "v_C=correct/correct",
         "decoded as UTF-16",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         codecs.BOM_UTF16_BE + _file(GOOD_ANSWERS).decode().encode("utf-16-be"),
         "graded",
         "tau=correct/correct",
-    ),  # fmt: skip
+    ),
     Case(KEY, _file("\tv_C: 9.84 m/s\n"), "rejected", "a tab: YAML indents with spaces only"),
     Case(
         KEY,
@@ -252,7 +252,7 @@ CASES = [
         "graded",
         "v_C=correct/correct",
         "decoded as cp1251",
-    ),  # fmt: skip
+    ),
 ]
 
 

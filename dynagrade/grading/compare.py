@@ -13,11 +13,11 @@ from __future__ import annotations
 import math
 import re
 from decimal import ROUND_HALF_UP, Decimal
-from functools import partial
+from functools import lru_cache, partial
 
 import numpy as np
 
-from dynagrade.expr import LAW_LENGTH, LAW_NODES, ExprError, Negative, parse
+from dynagrade.expr import LAW_LENGTH, LAW_NODES, Expr, ExprError, Negative, parse
 from dynagrade.grading.notation import expression_text, quantity_text
 from dynagrade.grading.quantity import (
     AnswerInvalid,
@@ -202,7 +202,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     variable = answer.variable
     names = {variable, *answer.parameters}
     limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if answer.parameters else {}
-    reference = parse(answer.expr, names, **limits)
+    reference = _reference(answer.expr, frozenset(names), bool(answer.parameters))
     reply = partial(
         verdict, answer.name, answer.weight, expected=f"{reference} ({answer.unit})", raw=raw
     )
@@ -258,7 +258,11 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     candidates = [*answer.mistakes.items(), (flipped, None)]
     for mistake, expr in candidates:
         try:
-            model = Negative(reference) if expr is None else parse(expr, names, **limits)
+            model = (
+                Negative(reference)
+                if expr is None
+                else _reference(expr, frozenset(names), bool(answer.parameters))
+            )
         except ExprError:
             continue  # a mistake model that cannot be read is not offered
         model_values = np.broadcast_to(model.evaluate(env), points.shape)
@@ -271,6 +275,13 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
                 update={"mistake": mistake, "message": f"{wrong.message}; {hint}"}
             )
     return wrong
+
+
+@lru_cache(maxsize=512)
+def _reference(text: str, names: frozenset[str], law: bool) -> Expr:
+    """Parse a key's expression once per batch (keys are trusted, but parsed like any text)."""
+    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if law else {}
+    return parse(text, names, **limits)
 
 
 def _off(

@@ -19,6 +19,9 @@ from __future__ import annotations
 
 import re
 
+MAX_TEXT = 4000
+"""Longer text is returned unchanged: the readers reject it as too long without this work."""
+
 GOST_UNITS = {
     "м": "m",
     "см": "cm",
@@ -75,6 +78,8 @@ def has_cyrillic(text: str) -> bool:
 
 def quantity_text(text: str) -> tuple[str, tuple[str, ...]]:
     """Return a "value unit" text in the notation the quantity reader knows, and notes."""
+    if len(text) > MAX_TEXT:
+        return text, ()
     out = text.translate(_DEGREE_SIGNS)
     out = _TIMES_TEN.sub("*", out)
     notes: list[str] = []
@@ -103,6 +108,8 @@ def cyrillic_units(text: str) -> str:
 
 def expression_text(text: str) -> tuple[str, tuple[str, ...]]:
     """Return an expression in the notation of :mod:`dynagrade.expr`, and notes."""
+    if len(text) > MAX_TEXT:
+        return text, ()
     notes: list[str] = []
     out = text.replace("\u2212", "-").replace("\u00a0", " ")
     if has_cyrillic(out):
