@@ -12,6 +12,7 @@ from dynagrade.grading.compare import (
     measure_quantity,
     within_tolerance,
 )
+from dynagrade.grading.compare import verdict as make_verdict
 from dynagrade.grading.equations import compare_equations
 from dynagrade.grading.quantity import AnswerInvalid
 from dynagrade.grading.read import (
@@ -21,6 +22,7 @@ from dynagrade.grading.read import (
     read_submission_with_notes,
 )
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     EquationsAnswer,
     ExpressionAnswer,
@@ -127,16 +129,17 @@ def grade_submission(
     verdicts = []
     for answer_name, answer in key.answers.items():
         raw = sub.answers.get(lookup.get(answer_name, answer_name))
-        if isinstance(answer, ExpressionAnswer):
-            verdicts.append(compare_expression(answer, raw))
-            continue
-        if isinstance(answer, EquationsAnswer):
-            verdicts.append(compare_equations(answer, raw))
-            continue
-        verdict = compare_quantity(answer, raw, policy)
-        if verdict.status == "wrong":
-            verdict = name_mistake(verdict, answer, raw, key, policy)
-        verdicts.append(verdict)
+        try:
+            verdicts.append(grade_answer(answer, raw, key, policy))
+        except Exception as error:  # a bug must cost one answer, never the rest of the file
+            verdicts.append(
+                make_verdict(
+                    answer.name, answer.weight, "invalid", "internal-error",
+                    f"this answer could not be graded (internal error: {type(error).__name__}); "
+                    "please report it",
+                    expected="", raw=raw,
+                )
+            )  # fmt: skip
     used = set(lookup.values())
     unknown = [n for n in sub.answers if n not in key.answers and n not in used]
     reasons = ["graded", *notes]
@@ -156,6 +159,18 @@ def grade_submission(
         max_score=sum(verdict.weight for verdict in verdicts),
         verdicts=tuple(verdicts),
     )
+
+
+def grade_answer(answer: Answer, raw: object, key: AnswerKey, policy: UnitPolicy) -> Verdict:
+    """Grade one submitted answer (None: not given) and name its mistake if it is wrong."""
+    if isinstance(answer, ExpressionAnswer):
+        return compare_expression(answer, raw)
+    if isinstance(answer, EquationsAnswer):
+        return compare_equations(answer, raw)
+    graded = compare_quantity(answer, raw, policy)
+    if graded.status == "wrong" and graded.mistake is None:
+        graded = name_mistake(graded, answer, raw, key, policy)
+    return graded
 
 
 def match_answer_names(

@@ -96,11 +96,13 @@ class CyclicFrequencyGiven(AnswerInvalid):
         self.cycles = cycles
 
 
+@lru_cache(maxsize=1024)
 def _is_energy_for_moment(unit: pint.Unit, expected: pint.Unit) -> bool:
     """Tell whether a unit of energy (J) is given where a moment (N·m) is asked."""
     return "joule" in str(unit) and "newton" in str(expected) and "joule" not in str(expected)
 
 
+@lru_cache(maxsize=1024)
 def _is_cyclic_for_angular(unit: pint.Unit, expected: pint.Unit) -> bool:
     """Tell whether Hz is given where an angular frequency (1/s, rad/s) is asked."""
     return (
