@@ -360,7 +360,7 @@ def _bounded(expr: Expr) -> float:
     if isinstance(expr, Binary):
         value = float(expr._eval_values(_bounded(expr.left), _bounded(expr.right)))
     elif isinstance(expr, Call):
-        value = float(FUNCTIONS[expr.func](np.float64(_bounded(expr.arg))))
+        value = float(FUNCTIONS[expr.func](np.asarray(_bounded(expr.arg))))
     elif isinstance(expr, Negative):
         value = -_bounded(expr.operand)
     else:

@@ -175,10 +175,10 @@ def _mutate(rng: random.Random, data: bytes) -> bytes:
     if kind == 4:  # tabs
         return data.replace(b"  ", b"\t")
     if kind == 5:  # a duplicated line
-        lines = data.split(b"\n")
-        i = rng.randrange(len(lines))
-        lines.insert(i, lines[i])
-        return b"\n".join(lines)
+        rows = data.split(b"\n")
+        i = rng.randrange(len(rows))
+        rows.insert(i, rows[i])
+        return b"\n".join(rows)
     if kind == 6:  # Cyrillic
         return data.decode("utf-8", "replace").replace("m/s", "м/с").replace("x", "х").encode()
     if kind == 7:  # cp1251

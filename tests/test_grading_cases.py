@@ -141,6 +141,7 @@ CASES = [
     Case(_q("W", 40.0, "J"), "40 Дж", "correct", "correct"),
     Case(_q("P", 1500.0, "W"), "1.5 кВт", "correct", "correct"),
     Case(OMEGA, "29.8 рад/с", "correct", "correct"),
+    Case(OMEGA, "29.8 rаd/s", "correct", "correct"),  # a Cyrillic а inside rad
     Case(OMEGA, "284.6 об/мин", "correct", "correct"),
     Case(ALPHA, "30 град", "correct", "correct"),
     Case(_q("f", 5.875, "Hz"), "5.875 Гц", "correct", "correct"),

@@ -237,14 +237,14 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     if not off.any():
         return reply("correct", "correct", _with_notes("correct", notes))
     if not off[1:].any():
-        start = format_sig(low, 3)
+        where_start = format_sig(low, 3)
         what = (
             "a path must pass through its start point"
             if variable == "x"
             else ("check the initial value")
         )
         message = (
-            f"at {variable} = {start} {_variable_unit(answer)} your expression gives "
+            f"at {variable} = {where_start} {_variable_unit(answer)} your expression gives "
             f"{values[0]:.4g} {answer.unit}: {what}"
         )
         return reply("wrong", "start-point", _with_notes(message, notes))

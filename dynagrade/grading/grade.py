@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from dynagrade.grading.compare import (
     SYMBOLIC_BASES,
@@ -174,7 +174,7 @@ def grade_answer(answer: Answer, raw: object, key: AnswerKey, policy: UnitPolicy
 
 
 def match_answer_names(
-    submitted: dict[str, str], expected: dict[str, object]
+    submitted: Mapping[str, str], expected: Mapping[str, object]
 ) -> tuple[dict[str, str], list[str]]:
     """Map key answer names to the submitted names that differ only in case, where unambiguous.
 

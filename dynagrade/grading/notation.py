@@ -101,7 +101,7 @@ def cyrillic_units(text: str) -> str:
             return run
         if run in GOST_UNITS:
             return GOST_UNITS[run]
-        return run.translate(_UNIT_LETTERS)
+        return run.translate(_UNIT_LETTERS).translate(LOOKALIKES)  # rаd with a Cyrillic а
 
     return _WORD.sub(word, text)
 
