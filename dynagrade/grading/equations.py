@@ -53,7 +53,7 @@ from sympy.solvers.solveset import NonlinearError
 
 from dynagrade.expr import Binary, Expr, ExprError, parse
 from dynagrade.grading.compare import BOUNDARY_SLACK, format_sig, verdict
-from dynagrade.grading.notation import expression_text
+from dynagrade.grading.notation import LOOKALIKES, expression_text
 from dynagrade.grading.quantity import AnswerInvalid
 from dynagrade.models import MAX_EQUATIONS, EquationsAnswer, Verdict
 
@@ -170,7 +170,7 @@ def parse_equations(
         where = f"equation {number}" if count > 1 else "the equation"
         if piece.count("=") != 1:
             raise AnswerInvalid("no-equals", f"{where} must contain exactly one '='")
-        left, right = plain_names(piece, coordinates).split("=")
+        left, right = plain_names(piece.translate(LOOKALIKES), coordinates).split("=")
         sides = []
         for side in (left, right):
             try:
