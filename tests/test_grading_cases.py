@@ -141,6 +141,7 @@ CASES = [
     Case(_q("W", 40.0, "J"), "40 Дж", "correct", "correct"),
     Case(_q("P", 1500.0, "W"), "1.5 кВт", "correct", "correct"),
     Case(OMEGA, "29.8 рад/с", "correct", "correct"),
+    Case(OMEGA, "29.8 rаd/s", "correct", "correct"),  # a Cyrillic а inside rad
     Case(OMEGA, "284.6 об/мин", "correct", "correct"),
     Case(ALPHA, "30 град", "correct", "correct"),
     Case(_q("f", 5.875, "Hz"), "5.875 Гц", "correct", "correct"),
@@ -205,7 +206,7 @@ CASES = [
         _file("  v_C: exp(exp(exp(1000))) m/s\n  tau: 2 s\n"),
         "graded",
         "v_C=invalid/too-large",
-    ),  # fmt: skip
+    ),
     Case(
         KEY, _file("  v_C: exp(exp(exp(1000))) m/s\n  tau: 2 s\n"), "graded", "tau=correct/correct"
     ),
@@ -219,7 +220,7 @@ CASES = [
         "graded",
         "v_C=correct/correct",
         "answer names matched ignoring case: V_C → v_C, Tau → tau",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         _file("  v_C: 9.84 m/s\n  v_C: 12 m/s\n"),
@@ -231,20 +232,20 @@ CASES = [
         _file(GOOD_ANSWERS, 'id: s1\nid: s2\ntask: "8.1"\nvariant: 17\n'),
         "rejected",
         "key 'id' is given twice",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         codecs.BOM_UTF16_LE + _file(GOOD_ANSWERS).decode().encode("utf-16-le"),
         "graded",
         "v_C=correct/correct",
         "decoded as UTF-16",
-    ),  # fmt: skip
+    ),
     Case(
         KEY,
         codecs.BOM_UTF16_BE + _file(GOOD_ANSWERS).decode().encode("utf-16-be"),
         "graded",
         "tau=correct/correct",
-    ),  # fmt: skip
+    ),
     Case(KEY, _file("\tv_C: 9.84 m/s\n"), "rejected", "a tab: YAML indents with spaces only"),
     Case(
         KEY,
@@ -252,7 +253,7 @@ CASES = [
         "graded",
         "v_C=correct/correct",
         "decoded as cp1251",
-    ),  # fmt: skip
+    ),
 ]
 
 

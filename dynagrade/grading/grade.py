@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from dynagrade.grading.compare import (
     SYMBOLIC_BASES,
@@ -12,6 +12,7 @@ from dynagrade.grading.compare import (
     measure_quantity,
     within_tolerance,
 )
+from dynagrade.grading.compare import verdict as make_verdict
 from dynagrade.grading.equations import compare_equations
 from dynagrade.grading.quantity import AnswerInvalid
 from dynagrade.grading.read import (
@@ -22,6 +23,7 @@ from dynagrade.grading.read import (
     read_submissions_with_notes,
 )
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     EquationsAnswer,
     ExpressionAnswer,
@@ -129,16 +131,17 @@ def grade_submission(
     verdicts = []
     for answer_name, answer in key.answers.items():
         raw = sub.answers.get(lookup.get(answer_name, answer_name))
-        if isinstance(answer, ExpressionAnswer):
-            verdicts.append(compare_expression(answer, raw))
-            continue
-        if isinstance(answer, EquationsAnswer):
-            verdicts.append(compare_equations(answer, raw))
-            continue
-        verdict = compare_quantity(answer, raw, policy)
-        if verdict.status == "wrong":
-            verdict = name_mistake(verdict, answer, raw, key, policy)
-        verdicts.append(verdict)
+        try:
+            verdicts.append(grade_answer(answer, raw, key, policy))
+        except Exception as error:  # a bug must cost one answer, never the rest of the file
+            verdicts.append(
+                make_verdict(
+                    answer.name, answer.weight, "invalid", "internal-error",
+                    f"this answer could not be graded (internal error: {type(error).__name__}); "
+                    "please report it",
+                    expected="", raw=raw,
+                )
+            )  # fmt: skip
     used = set(lookup.values())
     unknown = [n for n in sub.answers if n not in key.answers and n not in used]
     reasons = ["graded", *notes]
@@ -160,8 +163,20 @@ def grade_submission(
     )
 
 
+def grade_answer(answer: Answer, raw: object, key: AnswerKey, policy: UnitPolicy) -> Verdict:
+    """Grade one submitted answer (None: not given) and name its mistake if it is wrong."""
+    if isinstance(answer, ExpressionAnswer):
+        return compare_expression(answer, raw)
+    if isinstance(answer, EquationsAnswer):
+        return compare_equations(answer, raw)
+    graded = compare_quantity(answer, raw, policy)
+    if graded.status == "wrong" and graded.mistake is None:
+        graded = name_mistake(graded, answer, raw, key, policy)
+    return graded
+
+
 def match_answer_names(
-    submitted: dict[str, str], expected: dict[str, object]
+    submitted: Mapping[str, str], expected: Mapping[str, object]
 ) -> tuple[dict[str, str], list[str]]:
     """Map key answer names to the submitted names that differ only in case, where unambiguous.
 
