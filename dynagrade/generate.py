@@ -114,7 +114,8 @@ def answer_template(data: SheetData, student: Student) -> str:
     ]
     for row in data.asked:
         unit = "" if row.unit in ("", "—") else f", in {row.unit}"
-        lines.append(f"  {row.name}:   # {row.symbol}: {row.meaning}{unit}")
+        what = f"{row.symbol}: {row.meaning}" if row.symbol else row.meaning
+        lines.append(f"  {row.name}:   # {what}{unit}")
     return "\n".join(lines) + "\n"
 
 

@@ -130,8 +130,8 @@ def _typeset_prose(text: str) -> str:
     )
     # v_A, i'_x, v_{B}: an explicit subscript.
     text = re.sub(
-        rf"([{_LETTER}'\u0307])_\{{?([A-Za-z0-9]+)\}}?",
-        lambda m: m[1] + _subscript(m[2]),
+        rf"([{_LETTER}'\u0307])_(?:\{{([^{{}}]*)\}}|([A-Za-z0-9]+))",
+        lambda m: m[1] + _subscript(m[2] or m[3]),
         text,
     )
     # Point names with numbered letters: O1D, OO1, O1A.
@@ -183,7 +183,10 @@ def _md_code(m: re.Match[str]) -> str:
 
 def _md(text: object) -> str:
     """Typeset text for Markdown: escaped, Unicode subscripts (else <sub>), code spans kept."""
-    pieces = re.split(f"({_SUB_OPEN}[^{_SUB_CLOSE}]*{_SUB_CLOSE}|{_CODE_OPEN}[^{_CODE_CLOSE}]*{_CODE_CLOSE})", textbook(text))
+    pieces = re.split(
+        f"({_SUB_OPEN}[^{_SUB_CLOSE}]*{_SUB_CLOSE}|{_CODE_OPEN}[^{_CODE_CLOSE}]*{_CODE_CLOSE})",
+        textbook(text),
+    )
     out = []
     for piece in pieces:
         if piece.startswith(_SUB_OPEN):
@@ -199,6 +202,12 @@ def _md(text: object) -> str:
 def _md_plain(text: object) -> str:
     """Escape untrusted text (a student's name) for Markdown, without typesetting it."""
     return _md_escape(str(text))
+
+
+def _schematic(svg: str) -> bool:
+    """Tell whether a figure says it is drawn schematically (``data-scale="schematic"``)."""
+    root = re.search(r"<svg\b[^>]*>", svg)
+    return root is not None and 'data-scale="schematic"' in root[0]
 
 
 def _fence(text: str) -> str:
@@ -223,6 +232,7 @@ def environment(directory: Path = TEMPLATES) -> jinja2.Environment:
     env.filters["fence"] = _fence
     env.filters["tex"] = _html
     env.filters["sub"] = _html  # the key's older name of the filter
+    env.tests["schematic"] = _schematic
     env.globals["css"] = Markup((directory / "_style.css").read_text(encoding="utf-8"))
     return env
 

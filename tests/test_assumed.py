@@ -89,7 +89,9 @@ def test_expressions_and_equations_are_compared_as_graded() -> None:
 
 
 def test_a_missing_answer_differs() -> None:
-    key = AnswerKey(task="8.2", variant="1", scene_hash="x", method="m", answers={"v1": quantity(1)})
+    key = AnswerKey(
+        task="8.2", variant="1", scene_hash="x", method="m", answers={"v1": quantity(1)}
+    )
     other = key.model_copy(update={"answers": {}})
     assert keys_differ(key, other) == ["v1"]
     assert keys_differ(key, key) == []

@@ -59,9 +59,15 @@ def _render_all() -> Iterator[Rendered]:
                 data = task.sheet_data(task.load(variant))
                 template = answer_template(data, STUDENT)
                 html, md = (
-                    render_sheet(data, student_id=STUDENT.id, student_name=STUDENT.name,
-                                 answer_template=template, fmt=fmt, figure_file="f.svg",
-                                 answer_file=ANSWER_FILE.format(task=task_id))  # fmt: skip
+                    render_sheet(
+                        data,
+                        student_id=STUDENT.id,
+                        student_name=STUDENT.name,
+                        answer_template=template,
+                        fmt=fmt,
+                        figure_file="f.svg",
+                        answer_file=ANSWER_FILE.format(task=task_id),
+                    )
                     for fmt in ("html", "md")
                 )
                 yield Rendered(task_id, variant, data, html, md)
@@ -140,8 +146,12 @@ def test_template_comments_fit_the_task(sheets: list[Rendered]) -> None:
         assert "tau" not in comments or "tau" in {r.name for r in s.data.asked}
 
 
+def _file(variant: str) -> str:
+    return f"v{int(variant):02d}.yaml" if variant.isdigit() else f"{variant}.yaml"
+
+
 def flagged(task: str, variant: str) -> dict[str, dict]:
-    path = VARIANTS_ROOT / task / (f"v{int(variant):02d}.yaml" if variant.isdigit() else f"{variant}.yaml")
+    path = VARIANTS_ROOT / task / _file(variant)
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
     return {n: a for n, a in (data.get("assumed") or {}).items() if a["changes_answer"]}
 
@@ -153,7 +163,7 @@ def test_every_assumed_value_that_changes_an_answer_is_on_the_sheet(sheets: list
             shown = value_text(a["value"], a.get("unit", ""))
             rows = [r for r in s.data.data if r.symbol == name and r.note == ASSUMED_NOTE]
             assert rows and rows[0].text == shown, (s.task, s.variant, name)
-            html_row = f"{_html_text(name)} = {_html_text(shown)} <span class=\"note\">({ASSUMED_NOTE})</span>"
+            html_row = f'{_html_text(name)} = {_html_text(shown)} <span class="note">({ASSUMED_NOTE})</span>'
             assert html_row in s.html, (s.task, s.variant, html_row)
             count += 1
     assert count >= 60
@@ -166,13 +176,18 @@ def _html_text(text: str) -> str:
 
 
 def test_values_that_cancel_stay_off_and_reasons_go_to_the_key(sheets: list[Rendered]) -> None:
+    off = 0
     for s in sheets:
+        path = VARIANTS_ROOT / s.task / _file(s.variant)
+        assumed = yaml.safe_load(path.read_text(encoding="utf-8")).get("assumed") or {}
         on_sheet = {r.symbol for r in s.data.data if r.note == ASSUMED_NOTE}
-        assert set(flagged(s.task, s.variant)) <= on_sheet | {
-            r.symbol for r in s.data.data
-        }, (s.task, s.variant)
+        for name, a in assumed.items():
+            assert (name in on_sheet) is a["changes_answer"], (s.task, s.variant, name)
+            off += not a["changes_answer"]
+            assert any(note.startswith(f"Assumed {name} = ") for note in s.data.key_notes)
         for note in s.data.key_notes:
             assert note not in s.html and note not in s.md
+    assert off > 50
 
 
 def test_the_key_shows_the_transcription_notes() -> None:

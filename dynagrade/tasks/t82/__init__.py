@@ -14,8 +14,8 @@ from dynagrade.models import (
     SheetData,
     Tolerance,
 )
-from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t82.scene import VARIANTS_DIR, load_variant, table
 
 ASKED = {

@@ -17,8 +17,8 @@ from dynagrade.models import (
     Tolerance,
 )
 from dynagrade.scene.model import Model, thread_misalignments
-from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
 from dynagrade.tasks.t84.scene import VARIANTS_DIR, givens, table, values
@@ -97,7 +97,7 @@ class Task84(EngineTask):
         data += assumed
         result = solve(scene)
         asked = tuple(
-            AskedRow(name=n, symbol=n, meaning=("acceleration of weight " + n[1:]) if n.startswith("a")
+            AskedRow(name=n, symbol=n if n.startswith("a") else f"T_{{{n[2:]}}}", meaning=("acceleration of weight " + n[1:]) if n.startswith("a")
                      else f"tension of thread {n[2:]}", unit=u)
             for n, (_, u) in answers_of(result).items()
         )  # fmt: skip

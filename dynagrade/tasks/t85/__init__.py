@@ -34,8 +34,8 @@ from dynagrade.scene.vibration import (
     simulated_frequency,
     small_vibrations,
 )
-from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
 

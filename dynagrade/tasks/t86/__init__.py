@@ -11,8 +11,8 @@ from pathlib import Path
 from typing import Any
 
 from dynagrade.models import AnswerKey, AskedRow, DataRow, DerivationStep, SheetData
-from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
+from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t86.check import check_file
 from dynagrade.tasks.t86.scene import INITIAL_NAMES, VARIANTS_DIR, Row, model_of, table
 from dynagrade.tasks.t86.solver import answers, solve
