@@ -122,7 +122,8 @@ def answer_template(data: SheetData, student: Student) -> str:
     rows = []
     for row in data.asked:
         unit = "" if row.unit in ("", "—") else f", in {row.unit}"
-        rows.append((row.name, f"{row.symbol}: {row.meaning}{unit}"))
+        what = f"{row.symbol}: {row.meaning}" if row.symbol else row.meaning
+        rows.append((row.name, f"{what}{unit}"))
     return template_text(student.id, student.name, data.task, data.variant, rows)
 
 
