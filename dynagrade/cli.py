@@ -220,6 +220,27 @@ def check(
 
 
 @app.command()
+def new(
+    task: Annotated[str, typer.Option("--task", help="task id, e.g. 8.4")],
+    source: Annotated[str, typer.Option("--from", help="bundled variant to start from, e.g. 7")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="variant file to write")],
+    variant: Annotated[
+        str | None, typer.Option("--variant", help="id of the new variant (default: file stem)")
+    ] = None,
+) -> None:
+    """Write a starting copy of a bundled variant (and its table row beside it) to edit."""
+    from dynagrade.authoring import new_variant
+
+    try:
+        written = new_variant(task, source, output, variant)
+    except ValueError as exc:
+        raise _fail(str(exc)) from exc
+    for path in written:
+        typer.echo(f"wrote {path}")
+    typer.echo(f"next: edit them, then dynagrade check --file {output} -v")
+
+
+@app.command()
 def demo(
     out: Annotated[Path, typer.Option("--out", help="folder for the demo class")] = Path(
         "demo-out"

@@ -302,7 +302,8 @@ class Model:
     def linked_extensions(self) -> dict[str, sp.Expr]:
         """Return λ of each spring in q and the joints' travels (:attr:`linked_poses`)."""
         zero = {q: 0 for q in (*self.q, *self.joints)}
-        poses = self.linked_poses
+        # Without joints these are the poses (a DrawnModel's are its own, first-order ones).
+        poses = self.linked_poses if self.joints else self.poses
         out = {}
         for k, spring in enumerate(self.elastic):
             if isinstance(spring, TorsionSpring):

@@ -34,11 +34,12 @@ ground) at a point of the drawing, ``turn`` makes the rotation of a body the coo
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Annotated, Any, Literal, Union, get_args
 
+import mpmath
 import numpy as np
 import sympy as sp
 from pydantic import Field, model_validator
@@ -52,7 +53,8 @@ from dynagrade.scene.model import Model, Scene
 
 Num = str | float | int
 EPS = 1e-6
-"""Default virtual displacement of the numerical check (m or rad of the coordinate)."""
+"""Default virtual displacement of the numerical check, relative: the fastest body's centre
+moves this fraction of the drawing's size, or it turns this many radians (:func:`step`)."""
 
 
 class StaticsError(ValueError):
@@ -179,7 +181,14 @@ class Kinematics:
     gap: float
     """Largest |R(z0, 0)| (m or rad): how well the drawing is assembled."""
     conditioning: float
-    """σ_min/σ_max of R_z at the drawing: 0 at a dead point or with more than 1 DOF."""
+    """σ_min/σ_max of R_z at the drawing (rows and columns scaled): 0 at a dead point."""
+    size: float = 1.0
+    """The largest |z0| (at least 1): the scale of :attr:`gap`, assembled when gap < 1e-9 size."""
+
+    @property
+    def assembled(self) -> bool:
+        """Return whether the drawing satisfies the relations to 1e-9 of its size."""
+        return self.gap < 1e-9 * self.size
 
     @property
     def q(self) -> sp.Symbol:
@@ -277,20 +286,33 @@ def kinematics(
     z0 = _call(lp.functions[3], *p)
     at0 = np.abs(_call(lp.functions[0], *z0, 0.0, *p))
     gap = float(at0.max()) if at0.size else 0.0
-    if not math.isfinite(gap) or gap > 1e-9:
+    # Relative to the drawing's size (a residual in m), at least 1 (a residual in rad).
+    size = max(float(np.abs(z0).max()) if z0.size else 0.0, 1.0)
+    if not math.isfinite(gap) or gap > 1e-9 * size:
         worst = int(np.nanargmax(np.where(np.isfinite(at0), at0, np.inf)))
         raise StaticsError(f"{where}: not assembled in the drawing: relation "
                            f"{lp.names[worst]!r} is off by {gap:.3g}")  # fmt: skip
     jac = _call(lp.functions[1], *z0, 0.0, *p)
     rhs = -_call(lp.functions[2], *z0, 0.0, *p).reshape(-1)
-    sv = np.linalg.svd(jac, compute_uv=False)
-    if sv[-1] <= 1e-9 * max(sv[0], 1.0):
+    sv = np.linalg.svd(_equilibrated(jac), compute_uv=False)
+    if sv[-1] <= 1e-9 * sv[0]:
         raise StaticsError(f"{where}: the drawn configuration is singular (a dead point, or "
                            f"more than one degree of freedom): σ_min/σ_max = {sv[-1] / sv[0]:.2g}")  # fmt: skip
     rate = np.linalg.solve(jac, rhs)
     return Kinematics(lp, p, dict(zip(lp.unknowns, map(float, z0), strict=True)),
                       dict(zip(lp.unknowns, map(float, rate), strict=True)), gap,
-                      float(sv[-1] / sv[0]))  # fmt: skip
+                      float(sv[-1] / sv[0]), size)  # fmt: skip
+
+
+def _equilibrated(jac: np.ndarray, sweeps: int = 4) -> np.ndarray:
+    """Return R_z with its rows and columns scaled to unit size: the relations mix metres and
+    radians (a screw's p/2π ≈ 1e-9 m per radian is no dead point); a true singularity stays."""
+    out = np.array(jac, dtype=np.float64)
+    for _ in range(sweeps):
+        for axis in (1, 0):
+            norms = np.linalg.norm(out, axis=axis, keepdims=True)
+            out = out / np.where(norms > 0, norms, 1.0)
+    return out
 
 
 def _relations(
@@ -457,25 +479,76 @@ class FiniteDifferenceWork:
         return out
 
 
-def _newton(
-    kin: Kinematics, qv: float, z0: np.ndarray, tol: float = 1e-15
-) -> tuple[np.ndarray, float]:
-    """Return z at q = qv by Newton on the nonlinear residuals from the drawing z0; raise
-    StaticsError when the mechanism cannot be moved that far (it leaves its assembly)."""
-    z = z0.copy()
-    with np.errstate(invalid="ignore"):
-        for _ in range(60):
-            r = kin.residual(z, qv)
-            if np.max(np.abs(r)) < tol:
-                break
-            try:
-                z = z - np.linalg.solve(kin.jacobian(z, qv), r)
-            except np.linalg.LinAlgError as exc:
-                raise StaticsError(f"the mechanism cannot be moved to q = {qv:g}: {exc}") from exc
-        left = float(np.max(np.abs(kin.residual(z, qv))))
-    if not math.isfinite(left):
-        raise StaticsError(f"the mechanism cannot be moved to q = {qv:g}: it comes apart")
-    return z, left
+DIGITS = 40
+"""Decimal digits of the finite-difference positions and works (mpmath): the travels of a
+scene may differ by many orders (a handle turning a fine screw), so double precision is not
+enough to difference positions of points that move 1e-15 of their distance from the origin."""
+
+_PRECISE: dict[int, tuple[Loop, tuple[Any, Any, Any]]] = {}
+
+
+def _precise(lp: Loop) -> tuple[Any, Any, Any]:
+    """Return R(z, q, p), R_z(z, q, p) and z0(p) of a loop compiled for mpmath (once)."""
+    hit = _PRECISE.get(id(lp))
+    if hit is not None and hit[0] is lp:
+        return hit[1]
+    args = (*lp.unknowns, lp.q, *lp.params)
+    mat = sp.Matrix(lp.residuals)
+    fns = (sp.lambdify(args, list(lp.residuals), "mpmath"),
+           sp.lambdify(args, mat.jacobian(sp.Matrix(lp.unknowns)), "mpmath"),
+           sp.lambdify(lp.params, list(lp.drawn), "mpmath"))  # fmt: skip
+    if len(_PRECISE) > 256:
+        _PRECISE.clear()
+    _PRECISE[id(lp)] = (lp, fns)
+    return fns
+
+
+def _newton(kin: Kinematics, qv: Any, z0: list[Any]) -> tuple[list[Any], float]:
+    """Return z at q = qv by Newton (in mpmath, :data:`DIGITS` digits) on the nonlinear
+    residuals from z0; raise StaticsError when the mechanism cannot be moved that far."""
+    residual, jacobian, _ = _precise(kin.loop)
+    p = [mpmath.mpf(v) for v in kin.p]
+    z = mpmath.matrix(z0)
+    scale = max([abs(v) for v in z0] + [mpmath.mpf(1)])
+    tol = scale * mpmath.mpf(10) ** (-DIGITS + 5)
+    for _ in range(60):
+        r = mpmath.matrix(residual(*z, qv, *p))
+        if mpmath.norm(r, mpmath.inf) < tol:
+            break
+        try:
+            z = z - mpmath.lu_solve(mpmath.matrix(jacobian(*z, qv, *p)), r)
+        except ZeroDivisionError as exc:
+            raise StaticsError(f"the mechanism cannot be moved to q = {float(qv):g}: "
+                               "singular") from exc  # fmt: skip
+        if not all(mpmath.isfinite(v) for v in z):
+            break
+    left = mpmath.norm(mpmath.matrix(residual(*z, qv, *p)), mpmath.inf)
+    if not mpmath.isfinite(left) or left > 1e-12 * scale:
+        raise StaticsError(f"the mechanism cannot be moved to q = {float(qv):g}: it comes apart")
+    return list(z), float(left)
+
+
+def step(kin: Kinematics, bodies: Sequence[str], eps: float = EPS) -> float:
+    """Return the finite-difference step in the coordinate's unit, free of scale: the fastest
+    centre of ``bodies`` travels ``eps`` times the size of the drawing (the largest distance
+    between their centres), and none turns by more than ``eps`` rad.  A handle coordinate and a
+    screw-travel coordinate of one mechanism get steps 1e8 apart, each of its own size."""
+
+    def at(name: str, which: dict[sp.Symbol, float]) -> tuple[float, float, float]:
+        x, y, th = pose_symbols(name)
+        return which[x], which[y], which[th]
+
+    centres = [at(b, kin.drawn)[:2] for b in bodies]
+    size = max((math.dist(c, d) for c in centres for d in centres), default=0.0)
+    size = size or max((math.hypot(*c) for c in centres), default=0.0) or 1.0
+    rates = []
+    for b in bodies:
+        vx, vy, w = at(b, kin.rate)
+        rates += [math.hypot(vx, vy) / size, abs(w)]
+    fastest = max(rates, default=0.0)
+    if not fastest > 0:
+        raise StaticsError("no body moves with the coordinate")
+    return eps / fastest
 
 
 def finite_difference_work(
@@ -484,86 +557,90 @@ def finite_difference_work(
     """Evaluate the work of the active forces to q = ±ε, ±ε/2 from the positions alone (Newton on the
     connection residuals from the drawing), every parameter at ``values`` (SI, the unknown too).
 
-    Gravity (vertical scene): −Σ m g Δy; a force: F·Δr of its point; a couple: M Δθ; a spring:
-    −c((f + λ)² − f²)/2 with λ its extension along its fixed direction (f = static extension).
+    ε is :func:`step` (``eps`` relative to the drawing's size); positions and works are in
+    mpmath with :data:`DIGITS` digits, so the test is free of the scene's scale.  Gravity
+    (vertical scene): −Σ m g Δy; a force: F·Δr of its point; a couple: M Δθ; a spring:
+    −c((f + λ)² − f²)/2 with λ its extension along its fixed direction (f = static extension);
+    a torsion spring the same with λ its twist.
     """
     kin = model.kinematics
     sym = model.symbols
     where = f"scene {model.scene.title!r}"
+    mp = mpmath.mp
+    with mpmath.workdps(DIGITS):
 
-    def num(text: Num | None, what: str) -> float:
-        expr = value(text, sym, f"{where}: {what}").subs(
-            {sym[k]: v for k, v in values.items() if k in sym}
-        )
-        return float(expr)
+        def num(text: Num | None, what: str) -> Any:
+            expr = value(text, sym, f"{where}: {what}").subs(
+                {sym[k]: v for k, v in values.items() if k in sym}
+            )
+            return mpmath.mpf(float(expr))
 
-    z0 = np.array([kin.drawn[s] for s in kin.unknowns])
-    index = {s: i for i, s in enumerate(kin.unknowns)}
-    states = {}
-    worst = 0.0
-    for qv in (eps, -eps, eps / 2, -eps / 2):
-        z, left = _newton(kin, qv, z0)
-        states[qv] = z
-        worst = max(worst, left)
+        h = step(kin, [b.name for b in model.scene.bodies], eps)
+        drawn = _precise(kin.loop)[2](*[mpmath.mpf(v) for v in kin.p])
+        z0, _ = _newton(kin, mpmath.mpf(0), list(drawn))  # assembled to DIGITS
+        index = {s: i for i, s in enumerate(kin.unknowns)}
+        states = {}
+        worst = 0.0
+        for qv in (h, -h, h / 2, -h / 2):
+            z, left = _newton(kin, mpmath.mpf(qv), z0)
+            states[qv] = z
+            worst = max(worst, left)
 
-    def pose(z: np.ndarray, body: str) -> tuple[float, float, float]:
-        return tuple(float(z[index[s]]) for s in pose_symbols(body))  # type: ignore[return-value]
+        def pose(z: list[Any], body: str) -> tuple[Any, Any, Any]:
+            return tuple(z[index[s]] for s in pose_symbols(body))  # type: ignore[return-value]
 
-    def point(z: np.ndarray, body: str, radius: Num | None, at: Num) -> np.ndarray:
-        x, y, th = pose(z, body)
-        if radius is None:
-            return np.array([x, y])
-        a = num(at, "at") * math.pi / 180 + th
-        rho = num(radius, "radius")
-        return np.array([x + rho * math.cos(a), y + rho * math.sin(a)])
+        def point(z: list[Any], body: str, radius: Num | None, at: Num) -> tuple[Any, Any]:
+            x, y, th = pose(z, body)
+            if radius is None:
+                return x, y
+            a = num(at, "at") * mp.pi / 180 + th
+            rho = num(radius, "radius")
+            return x + rho * mpmath.cos(a), y + rho * mpmath.sin(a)
 
-    def works(z: np.ndarray) -> list[float]:
-        out = []
-        if model.scene.vertical:
-            g = float(values["g"])
-            out += [-num(b.mass, "mass") * g * (pose(z, b.name)[1] - pose(z0, b.name)[1])
-                    for b in model.scene.bodies]  # fmt: skip
-        for force in model.scene.forces:
-            if isinstance(force, Push):
-                a = num(force.angle, "angle") * math.pi / 180
-                e = np.array([math.cos(a), math.sin(a)])
-                d = point(z, force.body, force.radius, force.at) - point(
-                    z0, force.body, force.radius, force.at
-                )
-                out.append(num(force.magnitude, "magnitude") * float(e @ d))
-            elif isinstance(force, Couple):
-                out.append(
-                    num(force.moment, "moment") * (pose(z, force.body)[2] - pose(z0, force.body)[2])
-                )
-            elif isinstance(force, Spring):
-                a = num(force.angle, "angle") * math.pi / 180
-                e = np.array([math.cos(a), math.sin(a)])
-                lam = float(e @ (point(z, force.body, force.radius, force.at)
-                                 - point(z0, force.body, force.radius, force.at)))  # fmt: skip
-                if force.to is not None:
-                    lam -= float(e @ (point(z, force.to, force.to_radius, force.to_angle)
-                                      - point(z0, force.to, force.to_radius, force.to_angle)))  # fmt: skip
-                if force.static_extension is None:
-                    raise StaticsError(f"{where}: spring {force.name!r} needs static_extension")
-                f, c = num(force.static_extension, "static_extension"), num(force.c, "c")
-                out.append(-c * ((f + lam) ** 2 - f**2) / 2)
-            elif isinstance(force, TorsionSpring):
-                lam = pose(z, force.body)[2] - pose(z0, force.body)[2]
-                if force.to is not None:
-                    lam -= pose(z, force.to)[2] - pose(z0, force.to)[2]
-                if force.static_twist is None:
-                    raise StaticsError(f"{where}: torsion spring {force.name!r} needs static_twist")
-                f, c = num(force.static_twist, "static_twist"), num(force.c, "c")
-                out.append(-c * ((f + lam) ** 2 - f**2) / 2)
-            else:
-                raise StaticsError(f"{where}: {force.kind} is not an active force of statics")
-        return out
+        def along(e: tuple[Any, Any], z: list[Any], body: str, radius: Num | None, at: Num) -> Any:
+            (x, y), (x0, y0) = point(z, body, radius, at), point(z0, body, radius, at)
+            return e[0] * (x - x0) + e[1] * (y - y0)
 
-    ahead, back = works(states[eps]), works(states[-eps])
-    gross = sum(abs(a - b) for a, b in zip(ahead, back, strict=True)) / (2 * eps)
-    return FiniteDifferenceWork(eps, (sum(ahead) - sum(back)) / (2 * eps), sum(ahead), sum(back),
-                                sum(works(states[eps / 2])), sum(works(states[-eps / 2])),
-                                gross, worst)  # fmt: skip
+        def works(z: list[Any]) -> list[Any]:
+            out = []
+            if model.scene.vertical:
+                g = mpmath.mpf(float(values["g"]))
+                out += [-num(b.mass, "mass") * g * (pose(z, b.name)[1] - pose(z0, b.name)[1])
+                        for b in model.scene.bodies]  # fmt: skip
+            for force in model.scene.forces:
+                if isinstance(force, (Push, Spring)):
+                    a = num(force.angle, "angle") * mp.pi / 180
+                    e = (mpmath.cos(a), mpmath.sin(a))
+                if isinstance(force, Push):
+                    d = along(e, z, force.body, force.radius, force.at)
+                    out.append(num(force.magnitude, "magnitude") * d)
+                elif isinstance(force, Couple):
+                    turn = pose(z, force.body)[2] - pose(z0, force.body)[2]
+                    out.append(num(force.moment, "moment") * turn)
+                elif isinstance(force, (Spring, TorsionSpring)):
+                    if isinstance(force, Spring):
+                        lam = along(e, z, force.body, force.radius, force.at)
+                        if force.to is not None:
+                            lam -= along(e, z, force.to, force.to_radius, force.to_angle)
+                    else:
+                        lam = pose(z, force.body)[2] - pose(z0, force.body)[2]
+                        if force.to is not None:
+                            lam -= pose(z, force.to)[2] - pose(z0, force.to)[2]
+                    if force.static_extension is None:
+                        raise StaticsError(f"{where}: spring {force.name!r} needs its static "
+                                           "extension (static_extension / static_twist)")  # fmt: skip
+                    f, c = num(force.static_extension, "static extension"), num(force.c, "c")
+                    out.append(-c * ((f + lam) ** 2 - f**2) / 2)
+                else:
+                    raise StaticsError(f"{where}: {force.kind} is not an active force of statics")
+            return out
+
+        ahead, back = works(states[h]), works(states[-h])
+        gross = sum(abs(a - b) for a, b in zip(ahead, back, strict=True)) / (2 * h)
+        return FiniteDifferenceWork(float(h), float((sum(ahead) - sum(back)) / (2 * h)),
+                                    float(sum(ahead)), float(sum(back)),
+                                    float(sum(works(states[h / 2]))),
+                                    float(sum(works(states[-h / 2]))), float(gross), worst)  # fmt: skip
 
 
 def solve_by_finite_differences(

@@ -39,6 +39,7 @@ __all__ = [
     "Vibration",
     "law",
     "phase",
+    "probe_amplitude",
     "simulated_frequency",
     "small_vibrations",
 ]
@@ -168,6 +169,25 @@ def phase(vib: Vibration, y0: float, yd0: float) -> float:
 
 def _g(x: float, digits: int) -> str:
     return f"{x:.{digits}g}"
+
+
+def probe_amplitude(model: Model, values: Mapping[str, float], rel: float = 1e-4) -> float:
+    """Return an amplitude of q, in its own unit, at which the fastest body's centre moves
+    ``rel`` of the drawing's size (the largest distance between centres, or from the origin)
+    or the fastest body turns ``rel`` rad: small whatever the coordinate measures."""
+    (q,) = model.q
+    centres, rates = [], []
+    for name in model.poses:
+        x, y, th = (numeric(c, values, model) for c in model.poses[name])
+        centres.append((float(x.subs(q, 0)), float(y.subs(q, 0))))
+        rates.append((float(sp.diff(x, q).subs(q, 0)), float(sp.diff(y, q).subs(q, 0)),
+                      float(sp.diff(th, q).subs(q, 0))))  # fmt: skip
+    size = max((math.dist(a, b) for a in centres for b in centres), default=0.0)
+    size = size or max((math.hypot(*c) for c in centres), default=0.0) or 1.0
+    fastest = max((max(math.hypot(vx, vy) / size, abs(w)) for vx, vy, w in rates), default=0.0)
+    if not fastest > 0:
+        raise ValueError(f"scene {model.scene.title!r}: no body moves with the coordinate")
+    return rel / fastest
 
 
 def simulated_frequency(

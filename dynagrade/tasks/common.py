@@ -160,10 +160,7 @@ def resolve(
 
 
 def load_record(path: Path, record: type[R]) -> R:
-    """Read a YAML file into a record; an error names the file and the field."""
-    from dynagrade.models import describe_validation
+    """Read a YAML file into a record; an error names the file, the line and the field."""
+    from dynagrade.yamlfile import load
 
-    try:
-        return record.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
-    except (OSError, yaml.YAMLError, ValueError) as exc:
-        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    return load(path, record)

@@ -53,16 +53,20 @@ def check_file(path: Path) -> list[Check]:
 def _statement(variant, path: Path, result) -> list[Check]:  # type: ignore[no-untyped-def]
     row = table(path.parent)[variant.variant]
     scene = variant.scene
-    sliding = any(isinstance(f, Friction) and f.body == "1" for f in scene.forces)
-    # The statement puts rolling friction on body 3; the worked example puts it on roller 5.
-    roller = "5" if variant.variant == "example" else "3"
-    rolling = any(isinstance(f, RollingFriction) and f.body == roller for f in scene.forces)
-    rolls3 = any(isinstance(c, Rolls) and c.body == roller for c in scene.connections)
+    # What the file models, whatever its bodies are called: sliding friction iff f is given,
+    # rolling resistance iff δ is given, and only on bodies that roll.
+    sliding = sorted({f.body for f in scene.forces if isinstance(f, Friction)})
+    rolling = sorted({f.body for f in scene.forces if isinstance(f, RollingFriction)})
+    rollers = {c.body for c in scene.connections if isinstance(c, Rolls)}
+    off = [b for b in rolling if b not in rollers]
     out = [
-        result("sliding friction as stated", sliding == (row.f is not None),
-               f"f {'given' if row.f else 'not given'}; friction on body 1 {'modelled' if sliding else 'absent'}"),
-        result("rolling friction as stated", rolling == (row.delta is not None) and (rolls3 or not rolling),
-               f"δ {'given' if row.delta else 'not given'}; body {roller} {'rolls with' if rolling else 'has no'} rolling friction"),
+        result("sliding friction as stated", bool(sliding) == (row.f is not None),
+               f"f {'given' if row.f else 'not given'}; sliding friction "
+               f"{'on body ' + ', '.join(sliding) if sliding else 'absent'}"),
+        result("rolling friction as stated", bool(rolling) == (row.delta is not None) and not off,
+               f"δ {'given' if row.delta else 'not given'}; rolling friction "
+               f"{'on body ' + ', '.join(rolling) if rolling else 'absent'}"
+               + (f" (body {', '.join(off)} does not roll)" if off else "")),
     ]  # fmt: skip
     for body in scene.bodies:
         if body.shape == "gyration" and body.radius is not None:

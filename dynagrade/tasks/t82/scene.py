@@ -19,7 +19,7 @@ import yaml
 from pydantic import Field
 
 from dynagrade.constants import MASS_UNIT_KG
-from dynagrade.models import Record, Tolerance, describe_validation
+from dynagrade.models import Record, Tolerance
 from dynagrade.scene.model import Scene as EngineScene
 
 VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.2"
@@ -67,6 +67,18 @@ class Assumed(Record):
     why: str
 
 
+class Coordinate(Record):
+    """What the scene's coordinate is, as the sheet asks about it (an author's own problem).
+
+    ``unit``: the unit its answers are given in (8.5: the amplitude and the law, and the row's
+    y0, ẏ0 per s): ``cm``, ``mm``, ``m`` for a travel, ``rad``, ``deg`` for a turn;
+    ``meaning``: what it measures, with its sense ("the turn of the drum, counter-clockwise").
+    """
+
+    unit: Literal["cm", "mm", "m", "rad", "deg"]
+    meaning: str
+
+
 class Variant(Record):
     """A reconstructed 8.2 variant."""
 
@@ -80,6 +92,9 @@ class Variant(Record):
     cancels: dict[str, str] = Field(default_factory=dict, description="given -> why it cancels")
     scene: EngineScene
     tolerance: dict[str, Tolerance] = Field(default_factory=dict)
+    coordinate: Coordinate | None = None
+    """What the coordinate is (8.5; 8.2 reads only its meaning); left out: the book's (the
+    travel of body 1 in 8.2, the downward deflection y of load 1 in cm in 8.5)."""
 
 
 @functools.cache
@@ -113,8 +128,7 @@ def _number(text: str) -> float:
 
 
 def load_variant(path: Path) -> Variant:
-    """Read and validate a variant file; errors name the file and the field."""
-    try:
-        return Variant.model_validate(yaml.safe_load(path.read_text(encoding="utf-8")))
-    except (OSError, yaml.YAMLError, ValueError) as exc:
-        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    """Read and validate a variant file; errors name the file, the line and the field."""
+    from dynagrade.yamlfile import load
+
+    return load(path, Variant)

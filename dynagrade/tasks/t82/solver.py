@@ -3,7 +3,8 @@
 Method 1 (the task's): the theorem of the change in kinetic energy, A(s) v1^2/2 = W(0 -> s),
 with friction and rolling resistance working on the path.  Method 2: integrate the equation of
 motion from rest until body 1 has moved s.  a1 comes from the equation of motion at s.
-The generalized coordinate of every 8.2 scene is ``s1``, the travel of body 1.
+The generalized coordinate is the travel of body 1 (``s1`` in the bundled variants; any name in
+an author's own, with ``coordinate.meaning`` saying what it is).
 """
 
 from __future__ import annotations
@@ -65,8 +66,9 @@ def values(
 @functools.lru_cache(maxsize=64)
 def _model(path: Path) -> tuple[Variant, Model]:
     variant = load_variant(path)
-    if variant.scene.coordinates != (COORDINATE,):
-        raise ValueError(f"{path}: scene.coordinates must be [{COORDINATE}] (the travel of body 1)")
+    if len(variant.scene.coordinates) != 1:
+        raise ValueError(f"{path}: scene.coordinates: one coordinate, the travel of the body "
+                         f"whose v1 and a1 are asked (the book's [{COORDINATE}])")  # fmt: skip
     return variant, Model(variant.scene)
 
 

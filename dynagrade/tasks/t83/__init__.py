@@ -63,9 +63,10 @@ STEP = 1e-4
 """Relative perturbation of a given in the "every given matters" check."""
 CENTRAL_TOL = 1e-7
 """Largest |δA| / Σ|δA_i| of the finite-difference check (round-off is ~1e-9)."""
+TEXTBOOK_OPS = 400
+"""Larger expressions are printed as they are (simplify's time grows fast with size)."""
 ORDER_MIN = 1.9
 """Smallest order p of the one-sided works A(±ε) ~ ε^p (2 in equilibrium, 1 out of it)."""
-Unknown = Literal["P", "M", "Q", "c", "h"]
 FORCES = ("Q", "P", "M", "c", "h")
 UNITS = {"Q": "N", "P": "N", "M": "N*m", "c": "N/cm", "h": "cm"}
 TO_SI = {"Q": 1.0, "P": 1.0, "M": 1.0, "c": 100.0, "h": 0.01}
@@ -85,7 +86,16 @@ class Row(Record):
     M: str | None = None
     c: str | None = None
     h: str | None = None
-    determine: Unknown
+    quantities: dict[str, str] = Field(default_factory=dict)
+    """Other givens by name, each a number and its unit (``"1.5 kN"``, ``"40 N/cm"``): an
+    author's own problem is not bound to the table's columns."""
+    determine: str
+    """The unknown: a column (P, M, Q, c, h) or any parameter of the scene."""
+    determine_unit: str | None = None
+    """The unit the answer is asked in (``"N"``, ``"kN"``, ``"N*m"``, ``"N/cm"``, ``"mm"`` ...);
+    the table's unit for its columns, required for any other unknown."""
+    determine_meaning: str | None = None
+    """What the unknown is, printed on the sheet (the columns have their own)."""
     vertical: bool
     spring: Literal["compressed", "stretched"] | None = None
     neglect_weight: tuple[str, ...] = ()
@@ -122,7 +132,38 @@ def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
 def givens(row: Row) -> list[str]:
     """Return the parameters the row gives: lengths, relation-defined lengths, angles, forces."""
     names = [*row.dimensions, *row.relations, *row.angles]
-    return names + [n for n in FORCES if getattr(row, n) is not None]
+    return names + [n for n in FORCES if getattr(row, n) is not None] + list(row.quantities)
+
+
+def unit_of(row: Row) -> str:
+    """Return the unit of the unknown as the sheet asks for it."""
+    if row.determine_unit is not None:
+        return row.determine_unit
+    if row.determine in UNITS:
+        return UNITS[row.determine]
+    raise ValueError(f"variant {row.variant}: determine_unit is needed for the unknown "
+                     f"{row.determine!r} (the table's columns P, M, Q, c, h have theirs)")  # fmt: skip
+
+
+def to_si(unit: str) -> float:
+    """Return the factor from ``unit`` to SI (``"N/cm"`` → 100, ``"kN"`` → 1000)."""
+    from dynagrade.units import Q_
+
+    return float(Q_(1.0, unit.replace("·", "*")).to_base_units().magnitude)
+
+
+def _quantity(name: str, text: str, where: str) -> float:
+    """Return a given written as a number and a unit in SI."""
+    from dynagrade.units import Q_
+
+    try:
+        amount = Q_(text.replace("·", "*").replace(",", "."))
+    except Exception as exc:  # pint raises many kinds (UndefinedUnitError, TokenError ...)
+        raise ValueError(f"{where}: quantities.{name}: {text!r} is not a number with a unit "
+                         f"({exc})") from exc  # fmt: skip
+    if not isinstance(amount, Q_):
+        raise ValueError(f"{where}: quantities.{name}: {text!r} has no unit")
+    return float(amount.to_base_units().magnitude)
 
 
 def values(
@@ -137,6 +178,7 @@ def values(
     out |= {k: float(v) / 100.0 for k, v in row.dimensions.items()}
     out |= {k: float(v) for k, v in row.angles.items()}
     out |= {n: float(getattr(row, n)) * TO_SI[n] for n in FORCES if getattr(row, n) is not None}
+    out |= {n: _quantity(n, text, where) for n, text in row.quantities.items()}
     out |= {k: v for k, v in overrides.items() if k not in row.relations}
     pending: dict[str, str | float] = {n: a.value for n, a in variant.assumed.items()}
     units = {n: a.unit for n, a in variant.assumed.items()}
@@ -197,17 +239,24 @@ def solve(
     return solve_equilibrium(_model_at(path, vals, vertical), row.determine, vals)
 
 
-def answer_value(eq: Equilibrium) -> float:
-    """Return the unknown in the sheet's unit (N, N·m, N/cm, cm)."""
-    return eq.value / TO_SI[eq.unknown]
+def answer_value(eq: Equilibrium, row: Row | None = None) -> float:
+    """Return the unknown in the sheet's unit (N, N·m, N/cm, cm, or the row's
+    ``determine_unit``)."""
+    if row is None or (row.determine_unit is None and row.determine in TO_SI):
+        return eq.value / TO_SI[eq.unknown]
+    return eq.value / to_si(unit_of(row))
 
 
 def meaning(row: Row, variant: Variant) -> str:
     """Say what the unknown is, with its sign convention."""
     if row.determine == "h":
         return f"deflection of the spring ({spring_state(variant) or 'as drawn'}), magnitude"
+    if row.determine_meaning is not None:
+        return row.determine_meaning
     if row.determine == "c":
         return "stiffness factor of the spring"
+    if row.determine not in ("P", "M", "Q"):
+        return f"{row.determine}, magnitude (acting in the sense drawn)"
     what = {"P": "force P", "M": "moment of the couple M", "Q": "force Q"}[row.determine]
     if row.vertical and (row.determine == "Q" or (row.determine == "P" and row.P_is_weight)):
         what = f"weight {row.determine}"
@@ -263,21 +312,22 @@ class Task83(EngineTask):
         variant, _ = _model(scene)
         row = table(scene.parent)[variant.variant]
         eq = solve(scene)
-        name, unit = row.determine, UNITS[row.determine]
+        name, unit = row.determine, unit_of(row)
+        value = answer_value(eq, row)
         answers: dict[str, Answer] = {
             name: QuantityAnswer(name=name, label=f"{name}: {meaning(row, variant)}",
-                                 value=answer_value(eq), unit=unit, display_unit=unit,
+                                 value=value, unit=unit, display_unit=unit,
                                  tolerance=variant.tolerance.get(name, Tolerance()))
         }  # fmt: skip
-        formula = sp.sstr(eq.formula) if eq.formula.free_symbols else ""
+        formula = textbook(eq.formula) if eq.formula.free_symbols else ""
         return AnswerKey(
             task=self.id, variant=variant.variant,
             scene_hash=scene_digest(scene, row.model_dump_json()),
             method="principle of virtual work at the drawn configuration", answers=answers,
-            mistakes=_mistakes(scene, row, answer_value(eq)),
-            steps=(DerivationStep(text=f"δA/δq = {sp.sstr(eq.work)} = 0 at q = 0"
+            mistakes=_mistakes(scene, row, value),
+            steps=(DerivationStep(text=f"δA/δq = {textbook(eq.work)} = 0 at q = 0"
                                        + (f": {name} = {formula}" if formula else "")
-                                       + f" = {answer_value(eq):.6g} {unit}"),),
+                                       + f" = {value:.6g} {unit}"),),
         )  # fmt: skip
 
     def sheet_data(self, scene: Path) -> SheetData:  # type: ignore[override]
@@ -302,7 +352,7 @@ class Task83(EngineTask):
             data.append(DataRow(symbol="spring", text=f"{state} by h",
                                 note="the table's note" if row.spring else "assumed"))  # fmt: skip
         asked = (AskedRow(name=row.determine, symbol=row.determine, meaning=meaning(row, variant),
-                          unit=UNITS[row.determine]),)  # fmt: skip
+                          unit=unit_of(row)),)  # fmt: skip
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
@@ -326,7 +376,7 @@ def _mistakes(path: Path, row: Row, reference: float) -> dict[str, dict[str, flo
     out: dict[str, dict[str, float]] = {}
     for name, kw in trials.items():
         try:
-            got = answer_value(solve(path, **kw))
+            got = answer_value(solve(path, **kw), row)
         except (StaticsError, ValueError):
             continue
         diff = differing({row.determine: got}, {row.determine: reference})
@@ -352,7 +402,8 @@ def check_file(path: Path) -> list[Check]:
     except (StaticsError, ValueError) as exc:
         return [result("assembled, one degree of freedom", False, str(exc))]
     out = [
-        result("assembled", kin.gap < 1e-9, f"largest residual in the drawing {kin.gap:.1e}"),
+        result("assembled", kin.assembled, f"largest residual in the drawing {kin.gap:.1e} "
+                                           f"(drawing of size {kin.size:.3g})"),
         result("one degree of freedom", True,
                f"{len(kin.unknowns)} poses and travels, {len(kin.residuals)} relations; "
                f"σ_min/σ_max = {kin.conditioning:.2g} (not singular)"),
@@ -365,9 +416,11 @@ def check_file(path: Path) -> list[Check]:
                                           f"{eq.coefficient:.4g}"))  # fmt: skip
     fd = finite_difference_work(model, vals | {row.determine: eq.value})
     out.append(result("virtual work vanishes", fd.relative < CENTRAL_TOL,
-                      f"finite differences (ε = {fd.eps:g}): |δA| / Σ|δA_i| = {fd.relative:.1e}"))  # fmt: skip
+                      f"finite differences (ε = {fd.eps:.3g} {model.scene.coordinates[0]}): "
+                      f"|δA| / Σ|δA_i| = {fd.relative:.1e}"))  # fmt: skip
     out.append(result("no work either way", fd.order >= ORDER_MIN,
-                      f"A(±ε) = {fd.ahead:.2e}, {fd.back:.2e} J: order {fd.order:.3g} in ε"))  # fmt: skip
+                      f"A(±ε) = {fd.ahead:.2e}, {fd.back:.2e} J against Σ|δA_i| ε = "
+                      f"{fd.gross * fd.eps:.2e} J: order {fd.order:.3g} in ε"))  # fmt: skip
     hand = float(parse(variant.hand, set(vals)).evaluate(vals))
     gap = abs(hand - eq.value) / max(abs(eq.value), 1e-300)
     out.append(result("hand computation agrees", gap < 1e-9,
@@ -383,7 +436,7 @@ def check_file(path: Path) -> list[Check]:
             result("spring modelled", False, "the row gives c or h but the scene has no spring")
         )
     out.append(result("answer sane", eq.value > 0,
-                      f"{row.determine} = {answer_value(eq):.6g} {UNITS[row.determine]} "
+                      f"{row.determine} = {answer_value(eq, row):.6g} {unit_of(row)} "
                       "(positive: acts as drawn)"))  # fmt: skip
     for name in givens(row):
         try:
@@ -402,7 +455,28 @@ def check_file(path: Path) -> list[Check]:
 
 
 TASK = Task83(VARIANTS_DIR, SceneHooks(_model, table, values, check_file))
-__all__ = ["TASK", "answer_value", "check_file", "solve", "table", "values"]
+__all__ = ["TASK", "answer_value", "check_file", "solve", "table", "textbook", "unit_of", "values"]
+
+
+def textbook(expr: sp.Expr) -> str:
+    """Print an expression as a textbook would: decimals that are small fractions (0.5, 0.25)
+    as fractions, simplified once, powers as ^, other decimals (the drawing's numbers) to 6
+    significant digits (display only: the key's values keep full precision)."""
+    tidy = _fractions(expr)
+    if sp.count_ops(tidy) <= TEXTBOOK_OPS:
+        tidy = _fractions(sp.simplify(tidy))
+    tidy = tidy.xreplace({f: sp.Float(f, 6) for f in tidy.atoms(sp.Float)})
+    return sp.sstr(tidy).replace("**", "^")
+
+
+def _fractions(expr: sp.Expr) -> sp.Expr:
+    """Replace each decimal within 1e-12 of a fraction with denominator ≤ 1000 by it."""
+    out = {}
+    for f in expr.atoms(sp.Float):
+        r = sp.Rational(str(f)).limit_denominator(1000)
+        if abs(float(r) - float(f)) <= 1e-12 * max(abs(float(f)), 1e-300):
+            out[f] = r
+    return expr.xreplace(out)
 
 
 def _number(value: object) -> str:

@@ -31,12 +31,13 @@ from dynagrade.scene.vibration import (
     UnstableError,
     Vibration,
     law,
+    probe_amplitude,
     simulated_frequency,
     small_vibrations,
 )
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.t81.check import Check
-from dynagrade.tasks.t82.scene import Variant, load_variant
+from dynagrade.tasks.t82.scene import Coordinate, Variant, load_variant
 
 VARIANTS_DIR = Path(__file__).resolve().parents[3] / "variants" / "8.5"
 STEP = 1e-4
@@ -94,7 +95,7 @@ def values(
 
 
 def initial(row: Row) -> tuple[float, float]:
-    """Return (y0 in cm, ẏ0 in cm/s)."""
+    """Return (y0, ẏ0) in the coordinate's unit (the book's: cm, cm/s)."""
     return float(row.y0 or 0), float(row.ydot0 or 0)
 
 
@@ -107,16 +108,45 @@ def givens(row: Row) -> list[str]:
     ]
 
 
+BOOK = Coordinate(unit="cm", meaning="the downward deflection of load 1")
+"""The book's coordinate y: what a variant file that declares none has."""
+
+
 @functools.lru_cache(maxsize=64)
 def _model(path: Path) -> tuple[Variant, Model]:
     variant = load_variant(path)
     if variant.task != "8.5":
         raise ValueError(f'{path}: task: expected "8.5"')
-    if variant.scene.coordinates != ("y",):
-        raise ValueError(
-            f"{path}: scene.coordinates must be [y] (the downward deflection of load 1)"
-        )
+    if len(variant.scene.coordinates) != 1:
+        raise ValueError(f"{path}: scene.coordinates: free vibrations of one coordinate")
     return variant, Model(variant.scene)
+
+
+def coordinate(variant: Variant) -> tuple[str, Coordinate]:
+    """Return the coordinate's name and what it is (the file's declaration, else the book's)."""
+    (name,) = variant.scene.coordinates
+    return name, variant.coordinate or BOOK
+
+
+def reduced_units(variant: Variant) -> tuple[str, str]:
+    """Return the units of the reduced inertia A and stiffness C for the coordinate."""
+    if coordinate(variant)[1].unit in ("rad", "deg"):
+        return "kg·m²", "N·m/rad"
+    return "kg", "N/m"
+
+
+def asked_rows(variant: Variant) -> tuple[AskedRow, ...]:
+    """Return what the sheet asks for: k, T, the amplitude and the law of the coordinate."""
+    name, what = coordinate(variant)
+    of = "load 1" if variant.coordinate is None else name
+    return (
+        AskedRow(name="k", symbol="k", meaning="circular frequency of small vibrations",
+                 unit="1/s"),
+        AskedRow(name="T", symbol="T", meaning="period", unit="s"),
+        AskedRow(name="a", symbol="a", meaning=f"amplitude of {of}", unit=what.unit),
+        AskedRow(name=f"{name}_t", symbol=f"{name}(t)",
+                 meaning=f"law of motion: {what.meaning} (t in s)", unit=what.unit),
+    )  # fmt: skip
 
 
 def solve(path: Path, *, overrides: dict[str, float] | None = None) -> Vibration:
@@ -139,19 +169,21 @@ def answers(path: Path) -> dict[str, Answer]:
         return QuantityAnswer(name=name, label=label, value=value, unit=unit, display_unit=unit,
                               tolerance=tol.get(name, Tolerance()))  # fmt: skip
 
-    expr = f"{y0!r}*cos({vib.k!r}*t) + {yd0 / vib.k!r}*sin({vib.k!r}*t)"
+    terms = [f"{c!r}*{f}({vib.k!r}*t)" for c, f in ((y0, "cos"), (yd0 / vib.k, "sin")) if c]
+    expr = " + ".join(terms).replace("+ -", "- ") or "0"
+    name, what = coordinate(variant)
     return {
         "k": q("k", "k", vib.k, "1/s"),
         "T": q("T", "T", vib.period, "s"),
-        "a": q("a", "a", amplitude, "cm"),
-        "y_t": ExpressionAnswer(
-            name="y_t",
-            label="y(t)",
+        "a": q("a", "a", amplitude, what.unit),
+        f"{name}_t": ExpressionAnswer(
+            name=f"{name}_t",
+            label=f"{name}(t)",
             expr=expr,
             variable="t",
-            unit="cm",
+            unit=what.unit,
             domain=(0.0, PERIODS_SAMPLED * vib.period),
-            tolerance=tol.get("y_t", Tolerance()),
+            tolerance=tol.get(f"{name}_t", Tolerance()),
         ),
     }
 
@@ -167,11 +199,12 @@ class Task85(EngineTask):
         variant, _ = _model(scene)
         vib = solve(scene)
         row = table(scene.parent)[variant.variant]
+        inertia, stiffness = reduced_units(variant)
         return AnswerKey(
             task=self.id, variant=variant.variant,
             scene_hash=scene_digest(scene, row.model_dump_json()),
             method="T and Π to second order about the rest position", answers=answers(scene),
-            steps=(DerivationStep(text=f"A = {vib.A0:.4g} kg, C = Π''(0) = {vib.C:.4g} N/m: "
+            steps=(DerivationStep(text=f"A = {vib.A0:.4g} {inertia}, C = Π''(0) = {vib.C:.4g} {stiffness}: "
                                        f"k = √(C/A) = {vib.k:.4g} 1/s, T = 2π/k = {vib.period:.4g} s"),),
         )  # fmt: skip
 
@@ -189,16 +222,7 @@ class Task85(EngineTask):
             data.append(
                 DataRow(symbol=name, text=f"{a.value} {a.unit}".strip(), note=f"assumed: {a.why}")
             )
-        asked = (
-            AskedRow(
-                name="k", symbol="k", meaning="circular frequency of small vibrations", unit="1/s"
-            ),
-            AskedRow(name="T", symbol="T", meaning="period", unit="s"),
-            AskedRow(name="a", symbol="a", meaning="amplitude of load 1", unit="cm"),
-            AskedRow(
-                name="y_t", symbol="y(t)", meaning="law of motion of load 1 (t in s)", unit="cm"
-            ),
-        )
+        asked = asked_rows(variant)
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
             scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
@@ -218,21 +242,23 @@ def check_file(path: Path) -> list[Check]:
         base = solve(path)
     except (NotEquilibriumError, UnstableError, ValueError) as exc:
         return [result("stable equilibrium", False, str(exc))]
+    inertia, stiffness = reduced_units(variant)
     out = [
         result(
             "stable equilibrium",
             True,
-            f"A = {base.A0:.4g} kg, C = {base.C:.4g} N/m, k = {base.k:.4g} 1/s",
+            f"A = {base.A0:.4g} {inertia}, C = {base.C:.4g} {stiffness}, k = {base.k:.4g} 1/s",
         )
     ]
     row = table(path.parent)[vid]
     vals = values(variant, row)
     params = {k: v for k, v in vals.items() if k in model.symbols}
-    amplitude = 1e-4
+    amplitude = probe_amplitude(model, params, 1e-4)
     k_sim = simulated_frequency(model, params, amplitude)
     gap = abs(k_sim - base.k) / base.k
     out.append(result("simulation agrees", gap < 1e-4,
-                      f"nonlinear simulation from {amplitude:g} m: k = {k_sim:.6g} (relative gap {gap:.1e})"))  # fmt: skip
+                      f"nonlinear simulation from {model.scene.coordinates[0]} = {amplitude:.3g}: "
+                      f"k = {k_sim:.6g} (relative gap {gap:.1e})"))  # fmt: skip
     skew = thread_misalignments(model, params)
     out.append(
         result(
