@@ -472,6 +472,32 @@ def check(
         raise typer.Exit(1)
 
 
+@app.command(epilog=_examples("dynagrade new --task 8.4 --from 7 -o my.yaml"))
+def new(
+    task: Annotated[str, typer.Option("--task", metavar="TASK", help="task id, e.g. 8.4")],
+    source: Annotated[
+        str, typer.Option("--from", metavar="VARIANT", help="bundled variant to start from, e.g. 7")
+    ],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", metavar="FILE", help="variant file to write")
+    ],
+    variant: Annotated[
+        str | None,
+        typer.Option("--variant", metavar="ID", help="id of the new variant (default: file stem)"),
+    ] = None,
+) -> None:
+    """Write a starting copy of a bundled variant (and its table row beside it) to edit."""
+    from dynagrade.authoring import new_variant
+
+    try:
+        written = new_variant(task, source, output, variant)
+    except ValueError as exc:
+        raise _fail(str(exc)) from exc
+    for path in written:
+        typer.echo(f"wrote {path}")
+    typer.echo(f"next: edit them, then dynagrade check --file {output} -v")
+
+
 @app.command(epilog=_examples("dynagrade demo", "dynagrade demo --out /tmp/demo"))
 def demo(
     out: Annotated[
