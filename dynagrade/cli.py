@@ -514,14 +514,21 @@ def demo(
     typer.echo(report)
 
 
-@app.command()
+@app.command(epilog=_examples(
+    "dynagrade gallery --out gallery/",
+    "dynagrade gallery --out gallery/ --task 8.2 --variant 5 --variant example"))  # fmt: skip
 def gallery(
-    out: Annotated[Path, typer.Option("--out", help="directory for gallery.html")] = Path(
-        "gallery"
-    ),
-    task: Annotated[list[str] | None, typer.Option("--task", help="only this task (repeat)")] = None,
+    out: Annotated[
+        Path, typer.Option("--out", metavar="DIR", help="directory for gallery.html")
+    ] = Path("gallery"),
+    task: Annotated[
+        list[str] | None, typer.Option("--task", metavar="TASK", help="only this task (repeat)")
+    ] = None,
     variant: Annotated[
-        list[str] | None, typer.Option("--variant", help="only this variant of each task (repeat)")
+        list[str] | None,
+        typer.Option(
+            "--variant", metavar="VARIANT", help="only this variant of each task (repeat)"
+        ),
     ] = None,
 ) -> None:
     """Write one HTML page with the figure of every bundled variant, for review by eye."""
