@@ -206,8 +206,9 @@ def generate(
             + ". Nothing was written; run again with --force to change it."
         )
     built = _build(entries, earlier)
-    entries = [_complete(e, built) if (e.id, e.task) in _ids(fresh) else e for e in entries]
-    _write_sheets(out, [e for e in entries if (e.id, e.task) in _ids(fresh)], built, students)
+    new = {(student.id, task) for student, task in fresh}
+    entries = [_complete(e, built) if (e.id, e.task) in new else e for e in entries]
+    _write_sheets(out, [e for e in entries if (e.id, e.task) in new], built, students)
     _write_key(out, entries, built)
     manifest = Manifest(
         dynagrade=__version__,
@@ -223,10 +224,6 @@ def _earlier(out: Path) -> Manifest | None:
     if not path.exists():
         return None
     return load_manifest(path)
-
-
-def _ids(pairs: Sequence[tuple[Student, str]]) -> set[tuple[str, str]]:
-    return {(student.id, task) for student, task in pairs}
 
 
 def _placeholder(student: Student, task_id: str, variant: str) -> Assignment:
@@ -269,9 +266,9 @@ def _write_sheets(
         kid = key_id(entry.task, entry.variant)
         data = built[kid].data
         figure = f"figures/{entry.task}/{safe_name(entry.variant)}.svg"
-        if figure not in figures:
+        if figure not in figures and not (out / figure).exists():  # earlier sheets link to it
             write_atomic(out / figure, data.figure_svg)
-            figures.add(figure)
+        figures.add(figure)
         template = answer_template(data, by_id[entry.id])
         sheet = Path(entry.sheet)
         for fmt in sheets.FORMATS:
