@@ -306,22 +306,26 @@ def key_overview(entries: Sequence[Assignment], built: dict[str, _Sheet]) -> lis
     rows = []
     for kid in sorted(who, key=place):
         task, variant = kid.split("/", 1)
-        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(built[kid].key), tuple(who[kid])))
+        key = in_sheet_order(built[kid].key, built[kid].data)
+        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(key), tuple(who[kid])))
     return rows
+
+
+def in_sheet_order(key: AnswerKey, data: SheetData) -> AnswerKey:
+    """The key with its answers in the order the sheet asks them (JSON keeps them sorted)."""
+    names = [row.name for row in data.asked if row.name in key.answers]
+    names += [name for name in key.answers if name not in names]
+    return key.model_copy(update={"answers": {name: key.answers[name] for name in names}})
 
 
 def _write_key(out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet]) -> None:
     from dynagrade import sheets
 
-    blocks = [
-        sheets.key_entry(
-            built[key_id(e.task, e.variant)].key,
-            built[key_id(e.task, e.variant)].data,
-            student_id=e.id,
-            student_name=e.name,
-        )
-        for e in entries
-    ]
+    blocks = []
+    for e in entries:
+        sheet = built[key_id(e.task, e.variant)]
+        key = in_sheet_order(sheet.key, sheet.data)
+        blocks.append(sheets.key_entry(key, sheet.data, student_id=e.id, student_name=e.name))
     overview = key_overview(entries, built)
     for fmt in sheets.FORMATS:
         write_atomic(out / f"key.{fmt}", sheets.render_key(blocks, fmt=fmt, overview=overview))

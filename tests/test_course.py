@@ -374,3 +374,23 @@ def test_new_students_get_the_tasks_named_and_a_rerun_changes_nothing(tmp_path: 
     assert grown.students[:2] == first.students and grown.students[2].id == "c"
     assert (folder / "answers" / ADDED / "c.yaml").is_file()
     assert _files(folder).items() >= sheets.items()
+
+
+def test_the_key_lists_answers_in_the_sheets_order(course: Course) -> None:
+    """Keys come back from manifest.json sorted by name; the key shows them as the sheet asks."""
+    from dynagrade.sheets import _md, key_rows
+
+    md = (course.folder / "key.md").read_text(encoding="utf-8")
+    overview = md[md.index("## Overview") : md.index("\n\n## Task")]
+    assert any(
+        list(_key(course.manifest, a).answers) != list(a.answers) for a in course.manifest.students
+    )
+    for a in course.manifest.students:
+        key = _key(course.manifest, a)
+        symbol = {n: _md(r.symbol) for n, r in zip(key.answers, key_rows(key), strict=True)}
+        line = next(x for x in overview.splitlines() if x.startswith(f"| {a.task} | {a.variant} |"))
+        places = [
+            line.index(f" {symbol[n]} = ") if n != a.answers[0] else line.index(f"| {symbol[n]} = ")
+            for n in a.answers
+        ]
+        assert places == sorted(places), (a.task, a.variant, line)
