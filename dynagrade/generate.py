@@ -207,8 +207,9 @@ def generate(
             + ". Nothing was written; run again with --force to change it."
         )
     built = _build(entries, earlier)
-    entries = [_complete(e, built) if (e.id, e.task) in _ids(fresh) else e for e in entries]
-    _write_sheets(out, [e for e in entries if (e.id, e.task) in _ids(fresh)], built, students)
+    new = {(student.id, task) for student, task in fresh}
+    entries = [_complete(e, built) if (e.id, e.task) in new else e for e in entries]
+    _write_sheets(out, [e for e in entries if (e.id, e.task) in new], built, students)
     _write_key(out, entries, built)
     manifest = Manifest(
         dynagrade=__version__,
@@ -224,10 +225,6 @@ def _earlier(out: Path) -> Manifest | None:
     if not path.exists():
         return None
     return load_manifest(path)
-
-
-def _ids(pairs: Sequence[tuple[Student, str]]) -> set[tuple[str, str]]:
-    return {(student.id, task) for student, task in pairs}
 
 
 def _placeholder(student: Student, task_id: str, variant: str) -> Assignment:
@@ -270,9 +267,9 @@ def _write_sheets(
         kid = key_id(entry.task, entry.variant)
         data = built[kid].data
         figure = f"figures/{entry.task}/{safe_name(entry.variant)}.svg"
-        if figure not in figures:
+        if figure not in figures and not (out / figure).exists():  # earlier sheets link to it
             write_atomic(out / figure, data.figure_svg)
-            figures.add(figure)
+        figures.add(figure)
         template = answer_template(data, by_id[entry.id])
         sheet = Path(entry.sheet)
         for fmt in sheets.FORMATS:
@@ -310,22 +307,26 @@ def key_overview(entries: Sequence[Assignment], built: dict[str, _Sheet]) -> lis
     rows = []
     for kid in sorted(who, key=place):
         task, variant = kid.split("/", 1)
-        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(built[kid].key), tuple(who[kid])))
+        key = in_sheet_order(built[kid].key, built[kid].data)
+        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(key), tuple(who[kid])))
     return rows
+
+
+def in_sheet_order(key: AnswerKey, data: SheetData) -> AnswerKey:
+    """The key with its answers in the order the sheet asks them (JSON keeps them sorted)."""
+    names = [row.name for row in data.asked if row.name in key.answers]
+    names += [name for name in key.answers if name not in names]
+    return key.model_copy(update={"answers": {name: key.answers[name] for name in names}})
 
 
 def _write_key(out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet]) -> None:
     from dynagrade import sheets
 
-    blocks = [
-        sheets.key_entry(
-            built[key_id(e.task, e.variant)].key,
-            built[key_id(e.task, e.variant)].data,
-            student_id=e.id,
-            student_name=e.name,
-        )
-        for e in entries
-    ]
+    blocks = []
+    for e in entries:
+        sheet = built[key_id(e.task, e.variant)]
+        key = in_sheet_order(sheet.key, sheet.data)
+        blocks.append(sheets.key_entry(key, sheet.data, student_id=e.id, student_name=e.name))
     overview = key_overview(entries, built)
     for fmt in sheets.FORMATS:
         write_atomic(out / f"key.{fmt}", sheets.render_key(blocks, fmt=fmt, overview=overview))
