@@ -161,6 +161,8 @@ CASES = [
     Case(G_SHARE, "-5/7 G", "wrong", "sign-error", "opposite sign"),
     Case(G_SHARE, "5/7 kN", "invalid", "wrong-dimension", "multiple of G"),
     Case(V_C, "9.84*m/s", "correct", "correct"),
+    Case(V_C, "9.84·m/s", "correct", "correct"),
+    Case(V_C, "5/7 m/s", "wrong", "wrong-value", "5/7 m/s (= 0.714285714286 m/s)"),
     Case(V_C, "2*4.92 m/s", "correct", "correct"),
     Case(V_C, "9,84 m/s", "correct", "correct"),  # decimal comma
     # --- expressions: implicit products, e^(...), name(var) =, decimal commas

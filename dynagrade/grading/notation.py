@@ -6,7 +6,7 @@ abbreviations: ``9.84 м/с``, ``2.05 кН``) and with Cyrillic letters that loo
 the student sees what was read.  Other notation handled here:
 
 * quantities: ``º`` (U+00BA) and ``˚`` (U+02DA) as the degree sign ``°``; ``·10^`` and ``×10^``
-  (the book's ``3.21·10^-1``) as ``*10^``;
+  (the book's ``3.21·10^-1``) as ``*10^``; ``·`` between a number and its unit as a space;
 * expressions: decimal commas between digits (``0,268*x``), ``·``/``×`` as ``*``, ``π`` as ``pi``,
   and implicit products where they are unambiguous: a number or ``)`` directly followed by a
   letter or ``(`` (``0.268x``, ``2(x+1)``, ``(x+1)(x-1)``), never inside a name (``x1``) or a
@@ -65,6 +65,7 @@ _CYRILLIC = re.compile("[\u0400-\u04ff]")
 _WORD = re.compile(r"[^\W\d_]+")
 _DEGREE_SIGNS = str.maketrans({"º": "°", "˚": "°"})
 _TIMES_TEN = re.compile(r"\s*[·×]\s*(?=10\s*\^)")
+_TIMES_UNIT = re.compile(r"(?<=\d)\s*[·×]\s*(?=[^\W\d_])")
 _DECIMAL_COMMA = re.compile(r"(?<=\d),(?=\d)")
 _TOKEN = re.compile(
     r"(?P<number>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)|(?P<name>[A-Za-z_]\w*)|(?P<other>\S)|\s+"
@@ -82,6 +83,7 @@ def quantity_text(text: str) -> tuple[str, tuple[str, ...]]:
         return text, ()
     out = text.translate(_DEGREE_SIGNS)
     out = _TIMES_TEN.sub("*", out)
+    out = _TIMES_UNIT.sub(" ", out)
     notes: list[str] = []
     if has_cyrillic(out):
         latin = cyrillic_units(out)
