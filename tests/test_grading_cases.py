@@ -20,6 +20,7 @@ from dynagrade.grading.grade import SubmissionRejected, grade_submission, read_s
 from dynagrade.models import (
     Answer,
     AnswerKey,
+    EquationsAnswer,
     ExpressionAnswer,
     QuantityAnswer,
     Submission,
@@ -67,6 +68,12 @@ LAW = ExpressionAnswer(
 )  # fmt: skip
 """A law with key-built mistake models (as 8.6 re-solves them); the first equals the reference,
 so it is never offered: a correct answer is never a mistake."""
+
+EQS = EquationsAnswer(
+    name="equations", label="equations", equations=("(m1+m2)*x'' = P",), coordinates=("x",),
+    parameters={"m1": (1.0, 2.0), "m2": (1.0, 2.0), "P": (1.0, 5.0)},
+    state_ranges={"x": (-1.0, 1.0), "x'": (-1.0, 1.0)},
+)  # fmt: skip
 
 KEY = AnswerKey(
     task="8.1", variant="17", scene_hash="t", method="t",
@@ -174,6 +181,10 @@ CASES = [
     Case(DAMPED, "0.2*e^(-20*b*t/(17*m))", "correct", "correct"),
     Case(DAMPED, "x1(t) = 0.2*exp(-20*b*t/(17*m))", "correct", "correct"),
     Case(DAMPED, "x1(t) = 0.2*exp(-20*b*t/(17m))", "correct", "correct"),
+    Case(EQS, "(m1+m2)*х'' = P", "correct", "correct", "read Cyrillic letters"),
+    Case(EQS, "(m1+m2)x'' = P", "correct", "correct"),
+    Case(EQS, "(m1+m2)*x'' = P*sin(exp(exp(20)))", "invalid", "too-large"),
+    Case(EQS, "(m1+m2)*x'' = 1,5*P", "wrong", "wrong-value"),  # 1,5 is 1.5
     # --- physics first: a path must pass through its start point
     Case(PATH, "0.268*x + 0.183*x^2 + 0.03", "wrong", "start-point", "start point"),
     Case(PATH, "0.268*x + 0.183*x^2 + 0.0004", "correct", "correct"),  # 0.01 % of its size

@@ -331,7 +331,16 @@ def sample_env(answer: EquationsAnswer, count: int = SAMPLES) -> dict[str, np.nd
 
 
 def compare_equations(answer: EquationsAnswer, raw: object) -> Verdict:
-    """Grade a submitted system of equations of motion by the accelerations it implies."""
+    """Grade a submitted system of equations of motion by the accelerations it implies; say so
+    when Cyrillic look-alike letters were read as Latin ones."""
+    graded = _compare_equations(answer, raw)
+    if isinstance(raw, str) and raw.translate(LOOKALIKES) != raw:
+        note = "read Cyrillic letters that look like Latin ones as Latin"
+        return graded.model_copy(update={"message": f"{graded.message}; {note}"})
+    return graded
+
+
+def _compare_equations(answer: EquationsAnswer, raw: object) -> Verdict:
     reference_text = "\n".join(answer.equations)
     reply = partial(
         verdict, answer.name, answer.weight, expected="; ".join(answer.equations), raw=raw

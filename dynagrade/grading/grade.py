@@ -66,8 +66,8 @@ MISTAKE_MESSAGES = {
         "positive and the signs of the forces and moments"
     ),
     "cyclic-frequency": (
-        "your value matches the cyclic frequency ν = k/2π — the circular frequency k is asked, "
-        "in 1/s (rad/s)"
+        "your value matches a cyclic frequency ν = k/2π (cycles or revolutions per second) — the "
+        "circular frequency k (an angular velocity ω) is asked, in 1/s (rad/s)"
     ),
     "book-mean-acceleration": (
         "your a1 matches the book's shortcut a1 = v1²/(2s), the mean of d(v²)/(2 ds) over the "
