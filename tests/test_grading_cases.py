@@ -27,8 +27,9 @@ from dynagrade.models import (
     Tolerance,
 )
 
-BUDGET_S = 0.5
-"""Wall time within which any one answer (hostile or not) is graded."""
+HANG_S = 2.0
+"""A guard against hanging, not a speed measurement (that is scripts/fuzz_grade.py --bench): an
+answer that once never finished must now finish well within this, even on a loaded machine."""
 
 
 def _q(
@@ -290,7 +291,7 @@ def test_grading_case(case: Case) -> None:
     if isinstance(case.reference, AnswerKey):
         assert isinstance(case.submission, bytes)
         status, reason, verdicts = _grade_file(case.reference, case.submission)
-        assert time.perf_counter() - start < BUDGET_S * len(case.reference.answers)
+        assert time.perf_counter() - start < HANG_S * len(case.reference.answers)
         assert status == case.verdict, reason
         if status == "rejected":
             assert reason.startswith("s.yaml: ") and case.note in reason
@@ -305,7 +306,7 @@ def test_grading_case(case: Case) -> None:
                     answers={answer.name: answer})  # fmt: skip
     sub = Submission(id="s1", task="8.1", variant="1", answers={answer.name: case.submission})
     verdict = grade_submission(sub, key, file="s.yaml", name=None).verdicts[0]
-    assert time.perf_counter() - start < BUDGET_S
+    assert time.perf_counter() - start < HANG_S
     assert verdict.status == case.verdict, verdict.message
     assert (verdict.mistake or verdict.note) == case.note, verdict.message
     assert case.words in verdict.message

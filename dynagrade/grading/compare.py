@@ -195,7 +195,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
 
     Each of :data:`SAMPLES` points must satisfy ``|s - r| <= max(rel * |r|, floor)`` with the
     floor ``max(abs, rel * max |r|)``; in effect the largest error is compared with ``rel`` times
-    the function's largest size.  At the domain's start the bound is tighter (:data:`START_SHARE`).
+    the function's largest size.  At a path's start point the bound is tighter (:data:`START_SHARE`).
     ``tolerance.sigfigs`` does not apply to expressions.  A wrong expression is matched against
     the key's mistakes and the reference with the opposite sign (y measured upward on a path).
     """
@@ -238,11 +238,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
         return reply("correct", "correct", _with_notes("correct", notes))
     if not off[1:].any():
         where_start = format_sig(low, 3)
-        what = (
-            "a path must pass through its start point"
-            if variable == "x"
-            else ("check the initial value")
-        )
+        what = "a path must pass through its start point" if is_path else "check the initial value"
         message = (
             f"at {variable} = {where_start} {_variable_unit(answer)} your expression gives "
             f"{values[0]:.4g} {answer.unit}: {what}"

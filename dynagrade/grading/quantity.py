@@ -84,7 +84,8 @@ def parse_quantity(text: str | float, *, expected_unit: str, policy: UnitPolicy)
 class CyclicFrequencyGiven(AnswerInvalid):
     """A value in Hz was given where an angular (circular) frequency in 1/s is asked.
 
-    ``cycles`` is the number the student meant as ν, in cycles per ``expected_unit``'s second.
+    ``cycles`` is the number written, read in the expected unit (Hz taken as 1/s): it is ν, and
+    2πν would be k.
     """
 
     def __init__(self, cycles: float, unit_text: str) -> None:
@@ -148,12 +149,16 @@ def parse_multiple(text: str | float, base: str, *, policy: UnitPolicy | None = 
         if factor == "-":
             return -1.0
         return _constant(factor)
-    if head is None and re.search(r"[A-Za-z]", cleaned.replace("pi", "").replace("sqrt", "")):
-        raise AnswerInvalid(
-            "wrong-dimension",
-            f"the answer should be a multiple of {base}, e.g. 0.5 {base}; got {cleaned!r}",
-        )
-    return _bare(_constant(cleaned), True, base, policy or UnitPolicy())
+    try:
+        value = _constant(cleaned)
+    except AnswerInvalid as error:
+        if error.code == "unparsable" and re.search(r"[A-Za-z]", cleaned):
+            raise AnswerInvalid(
+                "wrong-dimension",
+                f"the answer should be a multiple of {base}, e.g. 0.5 {base}; got {cleaned!r}",
+            ) from None
+        raise
+    return _bare(value, True, base, policy or UnitPolicy())
 
 
 # --------------------------------------------------------------------------- helpers
