@@ -231,3 +231,39 @@ def test_mistake_matching_uses_the_answers_tolerance() -> None:
     )  # fmt: skip
     verdict = grade_submission(_sub(tau="2.41 s"), strict, file="s.yaml", name=None).verdicts[0]
     assert verdict.status == "wrong" and verdict.mistake is None
+
+
+def test_explicit_tags_keep_their_text() -> None:
+    data = (
+        b"id: !!int 7\ntask: !!str 8.1\nvariant: !!int 017\n"
+        b"answers: {a: !!float abc, b: !!bool maybe, c: !!timestamp 2024-13-45, d: !!null x}\n"
+    )
+    sub = read_submission(data, source="t.yaml")
+    assert (sub.id, sub.task, sub.variant) == ("7", "8.1", "17")
+    assert sub.answers == {"a": "abc", "b": "maybe", "c": "2024-13-45", "d": "x"}
+
+
+@pytest.mark.parametrize(
+    ("data", "key"),
+    [
+        (b"id: 1\nid: 2\ntask: 8.1\nvariant: 1\nanswers: {}\n", "'id'"),
+        (b"id: 1\ntask: 8.1\nvariant: 1\nanswers:\n  tau: 1 s\n  tau: 2 s\n", "'answers.tau'"),
+    ],
+)
+def test_a_key_given_twice_is_named(data: bytes, key: str) -> None:
+    with pytest.raises(SubmissionRejected, match=f"{key} is given twice at line"):
+        read_submission(data, source="d.yaml")
+
+
+def test_answer_names_in_another_case_only_when_unambiguous() -> None:
+    grade = _grade(TAU="2.5 s", L="1.2 m")
+    statuses = {v.name: v.status for v in grade.verdicts}
+    assert statuses["tau"] == statuses["l"] == "correct"
+    assert "answer names matched ignoring case: TAU → tau, L → l" in grade.reason
+    both = KEY.model_copy(
+        update={"answers": {"v_C": KEY.answers["tau"].model_copy(update={"name": "v_C"}),
+                            "V_C": KEY.answers["tau"].model_copy(update={"name": "V_C"})}}
+    )  # fmt: skip
+    guessed = grade_submission(_sub(v_c="2.5 s"), both, file="s.yaml", name=None)
+    assert [v.status for v in guessed.verdicts] == ["missing", "missing"]  # never guessed
+    assert "ignored unknown answers: v_c" in guessed.reason
