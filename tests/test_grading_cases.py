@@ -20,14 +20,16 @@ from dynagrade.grading.grade import SubmissionRejected, grade_submission, read_s
 from dynagrade.models import (
     Answer,
     AnswerKey,
+    EquationsAnswer,
     ExpressionAnswer,
     QuantityAnswer,
     Submission,
     Tolerance,
 )
 
-BUDGET_S = 0.5
-"""Wall time within which any one answer (hostile or not) is graded."""
+HANG_S = 2.0
+"""A guard against hanging, not a speed measurement (that is scripts/fuzz_grade.py --bench): an
+answer that once never finished must now finish well within this, even on a loaded machine."""
 
 
 def _q(
@@ -67,6 +69,12 @@ LAW = ExpressionAnswer(
 )  # fmt: skip
 """A law with key-built mistake models (as 8.6 re-solves them); the first equals the reference,
 so it is never offered: a correct answer is never a mistake."""
+
+EQS = EquationsAnswer(
+    name="equations", label="equations", equations=("(m1+m2)*x'' = P",), coordinates=("x",),
+    parameters={"m1": (1.0, 2.0), "m2": (1.0, 2.0), "P": (1.0, 5.0)},
+    state_ranges={"x": (-1.0, 1.0), "x'": (-1.0, 1.0)},
+)  # fmt: skip
 
 KEY = AnswerKey(
     task="8.1", variant="17", scene_hash="t", method="t",
@@ -161,6 +169,8 @@ CASES = [
     Case(G_SHARE, "-5/7 G", "wrong", "sign-error", "opposite sign"),
     Case(G_SHARE, "5/7 kN", "invalid", "wrong-dimension", "multiple of G"),
     Case(V_C, "9.84*m/s", "correct", "correct"),
+    Case(V_C, "9.84·m/s", "correct", "correct"),
+    Case(V_C, "5/7 m/s", "wrong", "wrong-value", "5/7 m/s (= 0.714285714286 m/s)"),
     Case(V_C, "2*4.92 m/s", "correct", "correct"),
     Case(V_C, "9,84 m/s", "correct", "correct"),  # decimal comma
     # --- expressions: implicit products, e^(...), name(var) =, decimal commas
@@ -172,6 +182,10 @@ CASES = [
     Case(DAMPED, "0.2*e^(-20*b*t/(17*m))", "correct", "correct"),
     Case(DAMPED, "x1(t) = 0.2*exp(-20*b*t/(17*m))", "correct", "correct"),
     Case(DAMPED, "x1(t) = 0.2*exp(-20*b*t/(17m))", "correct", "correct"),
+    Case(EQS, "(m1+m2)*х'' = P", "correct", "correct", "read Cyrillic letters"),
+    Case(EQS, "(m1+m2)x'' = P", "correct", "correct"),
+    Case(EQS, "(m1+m2)*x'' = P*sin(exp(exp(20)))", "invalid", "too-large"),
+    Case(EQS, "(m1+m2)*x'' = 1,5*P", "wrong", "wrong-value"),  # 1,5 is 1.5
     # --- physics first: a path must pass through its start point
     Case(PATH, "0.268*x + 0.183*x^2 + 0.03", "wrong", "start-point", "start point"),
     Case(PATH, "0.268*x + 0.183*x^2 + 0.0004", "correct", "correct"),  # 0.01 % of its size
@@ -277,7 +291,7 @@ def test_grading_case(case: Case) -> None:
     if isinstance(case.reference, AnswerKey):
         assert isinstance(case.submission, bytes)
         status, reason, verdicts = _grade_file(case.reference, case.submission)
-        assert time.perf_counter() - start < BUDGET_S * len(case.reference.answers)
+        assert time.perf_counter() - start < HANG_S * len(case.reference.answers)
         assert status == case.verdict, reason
         if status == "rejected":
             assert reason.startswith("s.yaml: ") and case.note in reason
@@ -292,7 +306,7 @@ def test_grading_case(case: Case) -> None:
                     answers={answer.name: answer})  # fmt: skip
     sub = Submission(id="s1", task="8.1", variant="1", answers={answer.name: case.submission})
     verdict = grade_submission(sub, key, file="s.yaml", name=None).verdicts[0]
-    assert time.perf_counter() - start < BUDGET_S
+    assert time.perf_counter() - start < HANG_S
     assert verdict.status == case.verdict, verdict.message
     assert (verdict.mistake or verdict.note) == case.note, verdict.message
     assert case.words in verdict.message
