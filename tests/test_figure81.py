@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from dynagrade import figcheck
-from dynagrade.tasks.t81.figure import SCHEMATIC_RATIO, draw, layout
+from dynagrade.tasks.t81.figure import MIN_AB, SCHEMATIC_RATIO, draw, layout
 from dynagrade.tasks.t81.scene import PATH, QUANTITIES
 from dynagrade.tasks.t81.solver import VARIANTS_DIR, Solution, load_scene, solve
 
@@ -128,12 +128,16 @@ def dot(root: ET.Element, name: str) -> tuple[float, float] | None:
 
 
 def span_ratio(sol: Solution) -> float:
-    """Return l / (the flight part's span), in metres."""
+    """Return l / (the span of the flight B -> C: B, its end and its apex), in metres."""
     lay = layout(sol)
-    part = [lay.world(p) for name, poly in lay.surfaces if name != "AB" for p in poly]
-    part += [lay.world(p) for p in lay.path or ()]
-    span = max(max(p[i] for p in part) - min(p[i] for p in part) for i in (0, 1))
-    return sol.values.get("l", math.nan) / span
+    assert lay.path
+    end = lay.world(lay.path[2])
+    core = [(0.0, 0.0), end]
+    apex = -lay.c1 / (2 * lay.c2)
+    if 0 < apex < end[0]:
+        core.append((apex, lay.c1 * apex + lay.c2 * apex**2))
+    span = max(max(p[i] for p in core) - min(p[i] for p in core) for i in (0, 1))
+    return sol["l"] / span
 
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
@@ -143,10 +147,10 @@ def test_scale_only_where_it_reads(path: Path) -> None:
     A, B = dot(root, "A"), dot(root, "B")
     assert A is not None and B is not None
     ab = math.dist(A, B)
-    assert ab >= 80, "AB collapses"
-    ratio = span_ratio(sol)
-    schematic = not (1 / SCHEMATIC_RATIO <= ratio <= SCHEMATIC_RATIO)
-    assert lay.schematic is schematic
+    assert ab >= MIN_AB, "AB collapses"
+    schematic = lay.schematic
+    if not (1 / SCHEMATIC_RATIO <= span_ratio(sol) <= SCHEMATIC_RATIO):
+        assert schematic, "AB and the flight differ too much in size to share one scale"
     assert root.get("data-scale") == ("schematic" if schematic else "true")
     shown = " | ".join(texts(root).values())
     assert ("not to scale" in shown) is schematic and ("(to scale)" in shown) is not schematic

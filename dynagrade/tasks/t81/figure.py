@@ -13,8 +13,8 @@ axis directions and only scales (uniformly) and shifts::
            y          C  ------'
 
 Scale only where it reads: when AB and the flight B -> C differ in size by more than
-:data:`SCHEMATIC_RATIO` (8.1 v10: a 2.5 m ramp beside d = 50 m; v11: l = 40 m beside d = 3 m)
-the ramp is drawn at its own scale (angles stay true, the flight stays to scale in itself) and
+:data:`SCHEMATIC_RATIO` (8.1 v10: a 2.5 m ramp beside d = 50 m; v11: l = 40 m beside d = 3 m),
+or AB would be shorter than :data:`MIN_AB` px, the ramp is drawn at its own scale (angles stay true, the flight stays to scale in itself) and
 the SVG carries ``data-scale="schematic"`` so that the sheet can say "figure not to scale".
 
 Every element carries the figure contract's ``data-role`` / ``data-name``
@@ -44,6 +44,7 @@ ML, MR, MT, MB = 46, 110, 78, 58  # margins: right for h, top for the header and
 FONT, SUB, SMALL = 13, 10, 12  # px: labels, their subscripts, header and notes (contract: >= 12)
 SCHEMATIC_RATIO = 3.0  # AB vs the flight's span beyond which true scale collapses a part
 DRAWN_RATIO = (0.55, 1.2)  # the drawn AB / flight span of a schematic figure
+MIN_AB = 80.0  # px: a shorter AB cannot carry its labels (A, α, v_A, the body): schematic
 PAD = 1.5  # px kept free around a label's estimated box
 Pt = tuple[float, float]
 Seg = tuple[Pt, Pt]
@@ -128,7 +129,7 @@ def layout(solution: Solution) -> Layout:
     w: dict[str, Pt] = {"B": (0.0, 0.0)}
     surfaces: list[tuple[str, tuple[Pt, ...]]] = []
     span = max(max(p[i] for p in flight) - min(p[i] for p in flight) for i in (0, 1))
-    ext = 0.12 * (span or length)  # the surfaces' run beyond C, at the flight's own size
+    ext = 0.25 * (span or length)  # the surfaces run beyond C at the flight's own size
     if landing:
         d, h = v["d"], v["h"]
         w["C"] = (d, h)
@@ -142,7 +143,7 @@ def layout(solution: Solution) -> Layout:
         elif sc.target == "ground":
             surfaces.append(("ground", ((0.0, 0.0), (0.0, h), (d + ext, h))))
         elif sc.target == "ditch":
-            yb = h + max(0.35 * h, ext)
+            yb = h + max(0.5 * h, ext)
             surfaces.append(("ditch", ((0.0, 0.0), (0.0, yb), (d, yb), (d, h), (d + ext, h))))
         elif sc.target == "wall":
             yg = h + max(0.2 * h, 0.5 * ext)
@@ -152,18 +153,28 @@ def layout(solution: Solution) -> Layout:
             yb = h + max(0.3 * h, ext)
             surfaces.append(("ledge", ((0.0, 0.0), w["D"], (d, h), (d, yb), (d + ext, yb))))
     part = flight + [p for _, s in surfaces for p in s]
-    span = max(max(p[i] for p in part) - min(p[i] for p in part) for i in (0, 1))
-    drawn = length  # AB's length in flight metres
-    if not (1 / SCHEMATIC_RATIO <= length / span <= SCHEMATIC_RATIO):
-        drawn = min(max(length / span, DRAWN_RATIO[0]), DRAWN_RATIO[1]) * span
-    w["A"] = (-drawn * u[0], -drawn * u[1])
-    flat = [*part, w["A"]]
-    x0, x1 = min(p[0] for p in flat), max(p[0] for p in flat)
-    y0, y1 = min(p[1] for p in flat), max(p[1] for p in flat)
     mt = MT + (26 if sc.ramp == "up" else 0)  # room for v_B above a rising take-off
     aw, ah = W - ML - MR, H - mt - MB
-    s = min(aw / max(x1 - x0, 1e-9), ah / max(y1 - y0, 1e-9))
-    origin = (ML + (aw - s * (x1 - x0)) / 2 - s * x0, mt + (ah - s * (y1 - y0)) / 2 - s * y0)
+
+    def fit(drawn: float) -> tuple[float, Pt, Pt]:
+        """Return the scale, the origin and A, AB drawn ``drawn`` flight metres long."""
+        a = (-drawn * u[0], -drawn * u[1])
+        flat = [*part, a]
+        x0, x1 = min(p[0] for p in flat), max(p[0] for p in flat)
+        y0, y1 = min(p[1] for p in flat), max(p[1] for p in flat)
+        s = min(aw / max(x1 - x0, 1e-9), ah / max(y1 - y0, 1e-9))
+        return (
+            s,
+            (ML + (aw - s * (x1 - x0)) / 2 - s * x0, mt + (ah - s * (y1 - y0)) / 2 - s * y0),
+            a,
+        )
+
+    span = span or length  # AB is compared with the flight B -> C itself
+    drawn = length
+    s, origin, w["A"] = fit(drawn)
+    if not (1 / SCHEMATIC_RATIO <= length / span <= SCHEMATIC_RATIO) or s * length < MIN_AB:
+        drawn = min(max(length / span, DRAWN_RATIO[0]), DRAWN_RATIO[1]) * span
+        s, origin, w["A"] = fit(drawn)
     base = Layout(s, s * drawn / length, origin, {}, None, c1, c2, (), tuple(notes), u)
     points = {k: base.px(*p) for k, p in w.items()}
     path = None
