@@ -46,6 +46,7 @@ SCHEMATIC_RATIO = 3.0  # AB vs the flight's span beyond which true scale collaps
 DRAWN_RATIO = (0.55, 1.2)  # the drawn AB / flight span of a schematic figure
 MIN_AB = 80.0  # px: a shorter AB cannot carry its labels (A, α, v_A, the body): schematic
 PAD = 1.5  # px kept free around a label's estimated box
+DESCENT = 4.0  # px below the baseline kept free too (descenders, subscripts)
 Pt = tuple[float, float]
 Seg = tuple[Pt, Pt]
 
@@ -241,7 +242,8 @@ class Canvas:
             self.segments += list(itertools.pairwise(line))
 
     def free(self, box: tuple[float, float, float, float]) -> bool:
-        x0, y0, x1, y1 = box[0] - PAD, box[1] - PAD, box[2] + PAD, box[3] + PAD
+        # below the baseline: descenders and subscripts (dy = 3), which the estimate leaves out
+        x0, y0, x1, y1 = box[0] - PAD, box[1] - PAD, box[2] + PAD, box[3] + PAD + DESCENT
         if x0 < 2 or y0 < 2 or x1 > W - 2 or y1 > H - 2:
             return False
         for b in self.boxes:
@@ -266,7 +268,7 @@ class Canvas:
 
         def box(p: Pt, dx: int, dy: int, g: float) -> tuple[float, float, float, float]:
             cx = p[0] + dx * (w / 2 + g)
-            cy = p[1] + dy * (h / 2 + g)
+            cy = p[1] + dy * (h / 2 + g) - (DESCENT if dy < 0 else 0.0)  # above: clear its descent
             return (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
 
         spots = [box(p, dx, dy, gap) for p in anchors for dx, dy in prefer]
@@ -279,7 +281,7 @@ class Canvas:
     def place(self, name: str, text: str, left_baseline: Pt, size: int = FONT) -> None:
         """Put ``text`` with its box's left end at x and its baseline at y."""
         x, y = left_baseline
-        self.boxes.append((x, y - size, x + text_width(text, size), y))
+        self.boxes.append((x, y - size, x + text_width(text, size), y + DESCENT))
         body = ""
         for t, sub in _runs(text):
             if sub:
