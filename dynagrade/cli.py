@@ -240,7 +240,9 @@ def gallery(
     out: Annotated[Path, typer.Option("--out", help="directory for gallery.html")] = Path(
         "gallery"
     ),
-    task: Annotated[list[str] | None, typer.Option("--task", help="only this task (repeat)")] = None,
+    task: Annotated[
+        list[str] | None, typer.Option("--task", help="only this task (repeat)")
+    ] = None,
     variant: Annotated[
         list[str] | None, typer.Option("--variant", help="only this variant of each task (repeat)")
     ] = None,
