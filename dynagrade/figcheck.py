@@ -6,6 +6,7 @@ An empty list means the figure is fine.  The contract (``FIGURE_CONTRACT.md``) i
 * every drawn element sits in an element carrying ``data-role`` (one of :data:`ROLES`) and
   ``data-name``; the one exception is the paper: a first, unstroked rect covering the canvas;
 * ``transform`` only as ``translate(...)`` and ``rotate(...)`` (lengths and font sizes stay px);
+  no ``use``, ``image`` or ``foreignObject`` (every shape is drawn where the checker sees it);
 * no body element fully covered by filled bodies or supports drawn after it;
 * both ends of every thread within 1 px of a body's outline or of a support;
 * no two label boxes overlapping (0.5 px tolerance), every text at font-size >= 12;
@@ -42,6 +43,7 @@ ROLES = frozenset(
 )
 SHAPES = frozenset({"circle", "ellipse", "rect", "line", "polyline", "polygon", "path"})
 DRAWN = SHAPES | {"text"}
+UNSUPPORTED = frozenset({"use", "image", "foreignObject"})
 HIDDEN = frozenset({"defs", "marker", "symbol", "clipPath", "mask", "pattern", "title", "desc"})
 MAX_W, MAX_H = 640.0, 440.0
 MIN_FONT = 12.0
@@ -528,6 +530,16 @@ def check_roles(root: ET.Element) -> list[str]:
     return problems
 
 
+def check_unsupported(root: ET.Element) -> list[str]:
+    """Check for drawn elements the checker cannot see into (``use``, ``image``, ``foreignObject``)."""
+    problems = []
+    for el in root.iter():
+        tag = _local(el.tag)
+        if tag in UNSUPPORTED:
+            problems.append(f"<{tag}> cannot be checked: draw the shape itself")
+    return problems
+
+
 def check_transforms(root: ET.Element) -> list[str]:
     """Check every transform is a list of translate(...) and rotate(...)."""
     problems = []
@@ -714,7 +726,7 @@ def check(
     root, problems = parse(svg)
     if root is None:
         return problems
-    problems += check_canvas(root) + check_transforms(root)
+    problems += check_canvas(root) + check_transforms(root) + check_unsupported(root)
     if problems:
         return problems  # geometry needs readable transforms
     try:

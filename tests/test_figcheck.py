@@ -100,6 +100,8 @@ CASES: list[tuple[str, Check, str, str | None]] = [
         svg("").replace('stroke="none"/>', "/>"),
         "no data-role",
     ),
+    ("unsupported: none", fc.check_unsupported, svg(disc("1", 50, 50, 20)), None),
+    ("unsupported: use", fc.check_unsupported, svg('<use href="#wheel"/>'), "cannot be checked"),
     (
         "transform translate/rotate",
         fc.check_transforms,
