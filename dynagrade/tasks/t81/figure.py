@@ -537,18 +537,30 @@ def draw(solution: Solution) -> str:
         if p in pts:
             c.label(p, p, pts[p], [(1, -1), (-1, -1), (1, 1)])
 
-    def near(tail: Pt, tip: Pt) -> list[Pt]:  # the tip, then further back along the arrow
-        return [_along(tail, (tip[0] - tail[0], tip[1] - tail[1]), f) for f in (1.0, 0.75, 0.5)]
+    def beside(name: str, tail: Pt, tip: Pt, side: float) -> None:
+        """Label an arrow: past its tip, else beside it (``side`` of its normal first)."""
+        text = q(name)
+        e = (tip[0] - tail[0], tip[1] - tail[1])
+        length = math.hypot(*e) or 1.0
+        e = (e[0] / length, e[1] / length)
+        normal = (-e[1] * side, e[0] * side)
+        w, h = text_width(text), FONT + DESCENT
+        past = abs(e[0]) * w / 2 + abs(e[1]) * h / 2 + 5
+        across = abs(normal[0]) * w / 2 + abs(normal[1]) * h / 2 + 5
+        spots = [tip, _along(tip, e, past)]
+        for f in (1.0, 0.75, 0.5):
+            at = _along(tail, e, f * length)
+            spots += [_along(at, normal, across), _along(at, normal, -across)]
+        c.label(name, text, [(x, y - DESCENT / 2) for x, y in spots], [(0, 0)])
 
-    ends = [(1, -1), (1, 1), (-1, -1), (-1, 1), (0, -1), (0, 1)]
     if va > 0 or "v_A" in asked:
-        c.label("v_A", q("v_A"), near(A, tip_a), [(0, -1), (-1, -1), (1, -1)])
+        beside("v_A", _along(A, u, 4, n, -7), tip_a, -1)
     else:
         c.label("v_A", q("v_A"), A, [(-1, 1), (0, 1), (0, -1)])
     if lay.path:
-        c.label("v_B", q("v_B"), near(B, tip_b), ends)
+        beside("v_B", B, tip_b, -1)
     if "C" in pts and lay.path:
-        c.label("v_C", q("v_C"), near(pts["C"], tip_c), [(1, 1), (1, 0), (-1, 1), *ends])
+        beside("v_C", pts["C"], tip_c, 1)
     if sc.ramp != "level":
         mid = math.atan2(u[1], u[0]) / 2
         r = min(30.0, 0.3 * ab)
