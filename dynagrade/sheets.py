@@ -128,9 +128,9 @@ def _typeset_prose(text: str) -> str:
         lambda m: _GREEK[m[1]] + (_subscript(m[2]) if m[2] else ""),
         text,
     )
-    # v_A, i'_x, v_{B}: an explicit subscript.
+    # v_A, i'_x, v_{B}, T_1-2: an explicit subscript.
     text = re.sub(
-        rf"([{_LETTER}'\u0307])_(?:\{{([^{{}}]*)\}}|([A-Za-z0-9]+))",
+        rf"([{_LETTER}'\u0307])_(?:\{{([^{{}}]*)\}}|([A-Za-z0-9]+(?:-[A-Za-z0-9]+)*))",
         lambda m: m[1] + _subscript(m[2] or m[3]),
         text,
     )

@@ -121,10 +121,3 @@ def test_sample_sheets_print_on_one_page(task_id: str) -> None:
 def test_every_sheet_prints_on_one_page(task_id: str) -> None:
     variants = get_task(task_id).variant_ids()
     check_printed(task_id, sheets_of(task_id, variants, widest=False))
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("task_id", sorted(SAMPLE))
-def test_sample_sheets_print_on_one_page_sample(task_id: str) -> None:
-    """The CI's slow sample: the same as the default run (the printing is the slow part)."""
-    check_printed(task_id, sheets_of(task_id, SAMPLE[task_id][:1], widest=True))

@@ -224,6 +224,7 @@ def test_html_is_well_formed(sheets: list[Rendered]) -> None:
         ("type `v_B: 7.53 m/s`", "type <code>v_B: 7.53 m/s</code>"),
         ("the pin, spin, 8.1 variant 11", "the pin, spin, 8.1 variant 11"),
         ("a1 > g", "a<sub>1</sub> &gt; g"),
+        ("T_1-2 = 0.9 G", "T<sub>1-2</sub> = 0.9 G"),
     ],
 )
 def test_typesetting(code: str, textbook_html: str) -> None:

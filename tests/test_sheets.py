@@ -45,7 +45,7 @@ def sheet_data(**changes: object) -> SheetData:
         ),
         assumptions=("The landing plane BD passes through the edge B.",),
         answer_help="Write one number per line after the colon, with its unit: `tau: 2.5 s`.",
-        unknown=("P != 0 is not given",),
+        unknown=("P != 0 is unknown (not asked)",),
         key_notes=("f: printed '0,2': decimal comma",),
     )
     return SheetData(**(fields | changes))
@@ -101,7 +101,7 @@ def test_sheet_shows_everything(fmt: str) -> None:
         "0.2",
         "= √2 r",
         "(assumed: figure lost)",
-        "P ≠ 0 is not given",
+        "P ≠ 0 is unknown (not asked)",
         "answers/8.1/2023-017.yaml",
         "The book's figure is lost; the drawing is reconstructed from the text.",
         "passes through the edge B",

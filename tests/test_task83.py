@@ -117,8 +117,11 @@ def test_example_key_names_mistakes():
 
 def test_sheet_prints_configuration():
     sheet = TASK.sheet_data(TASK.load("4"))
-    assert any(a.startswith("Configuration:") for a in sheet.assumptions)
-    assert {d.symbol for d in sheet.data} >= {"OC", "P", "h", "OA", "plane", "spring"}
+    assert "The configuration drawn: " in sheet.picture
+    assert {d.symbol for d in sheet.data} >= {"OC", "P", "h"}
+    assert "OA" not in {d.symbol for d in sheet.data}  # assumed, and it cancels: off the sheet
+    texts = [d.text for d in sheet.data if not d.symbol]
+    assert any("plane" in t for t in texts) and any("spring" in t for t in texts)
     assert sheet.asked[0].unit == "N/cm"
 
 

@@ -63,10 +63,11 @@ def answer_help(
     ``examples`` keys are answer names or patterns (``a*``); ``{name}`` in an example is the
     answer's name, other ``{...}`` fields (the coordinates ``q1``, ``q2``) come from ``fields``.
     """
-    shown = []
+    shown, used = [], set()
     for name in asked:
         key = next((k for k in examples if fnmatch.fnmatchcase(name, k)), None)
-        if key is not None:
+        if key is not None and key not in used:  # one example per pattern: a1, not a1 and a3
+            used.add(key)
             shown.append(examples[key].format(name=name, **fields))
     text = help_text.format(**fields)
     if not shown:

@@ -76,7 +76,7 @@ class Task81:
             DataRow(symbol=QUANTITIES[n].label, text=_shown(raw), note=ASSUMED_NOTE)
             for n, raw in s.fixed.items() if n not in v.given
         ) + tuple(DataRow(symbol="", text=r) for r in v.relations)  # fmt: skip
-        unknown = tuple(f"{QUANTITIES[n].label} != 0 is not given" for n in v.nonzero)
+        unknown = tuple(f"{QUANTITIES[n].label} != 0 is unknown (not asked)" for n in v.nonzero)
         notes = tuple(f"{QUANTITIES[n].label}: {note}" for n, note in v.corrections.items())
         notes += tuple(
             f"{QUANTITIES[n].label} = {raw}: fixed by scheme {s.id} (the figure is lost)"

@@ -303,9 +303,11 @@ class Task83(EngineTask):
                           unit=UNITS[row.determine]),)  # fmt: skip
         return SheetData(
             task=self.id, task_title=self.title, variant=variant.variant, statement=self.statement,
-            scheme_title=variant.title, picture=variant.picture, figure_svg=self.figure(scene),
-            data=tuple(data), asked=asked,
-            assumptions=tuple(f"Configuration: {c}" for c in variant.configuration) + variant.assumptions,
+            scheme_title=variant.title, figure_svg=self.figure(scene), data=tuple(data),
+            # The statement says the configuration is stated below the figure: with the picture.
+            picture=f"{variant.picture} The configuration drawn: "
+                    + "; ".join(c.rstrip(".") for c in variant.configuration) + ".",
+            asked=asked, assumptions=variant.assumptions,
             answer_help=answer_help(self.text.answer_help, self.text.answer_examples,
                                     [row.determine]),
             key_notes=tuple(notes),

@@ -97,7 +97,7 @@ class Task84(EngineTask):
         data += assumed
         result = solve(scene)
         asked = tuple(
-            AskedRow(name=n, symbol=n if n.startswith("a") else f"T_{{{n[2:]}}}", meaning=("acceleration of weight " + n[1:]) if n.startswith("a")
+            AskedRow(name=n, symbol=n, meaning=("acceleration of weight " + n[1:]) if n.startswith("a")
                      else f"tension of thread {n[2:]}", unit=u)
             for n, (_, u) in answers_of(result).items()
         )  # fmt: skip
