@@ -5,9 +5,13 @@ presents it, through the jinja2 templates in ``templates/`` (``sheet.*.j2``, ``k
 
 * HTML is autoescaped (a student name ``<script>`` is shown, never run); the figure SVG is the
   one piece of trusted markup and is inlined as is.  The page prints on A4, one sheet per page.
-* Markdown is not autoescaped by jinja2; the templates pass every untrusted text through the
-  ``md`` filter (HTML special characters and Markdown emphasis escaped), and the answer template
-  goes into a code fence longer than any backtick run in it.
+* Markdown is not autoescaped by jinja2; the templates pass every untrusted text (names, ids)
+  through the ``md`` filter (a backslash before every character that could start markup or a
+  tag: no HTML entities), and the answer template goes into a code fence longer than any
+  backtick run in it.
+* Text of the problem goes through :func:`textbook` (filters ``tex`` for HTML, ``mdtex`` for
+  Markdown): the variant files' code notation set as a textbook does (√2 r, m/s², α, G₄;
+  subscripts as ``<sub>`` in HTML, Unicode subscripts in Markdown where they exist).
 * A missing field is an error (``StrictUndefined``), never an empty cell.
 
 The key takes :class:`KeyEntry` records: the answers already as text rows (symbol, value, unit),
@@ -136,6 +140,10 @@ def _typeset_prose(text: str) -> str:
     )
     # Point names with numbered letters: O1D, OO1, O1A.
     text = re.sub(rf"{_NOT_WORD_BEFORE}[A-Z]*[A-Z]\d+[A-Z0-9]*{_NOT_WORD_AFTER}", _point_name, text)
+    # A multiple of a numbered letter: 2r3.
+    text = re.sub(
+        r"(?<=\d)([a-zA-Z])(\d+)(?![A-Za-z0-9_])", lambda m: m[1] + _subscript(m[2]), text
+    )
     # One letter and its number (and axis): m1, R2, i2x, ẏ0, φ1.
     return re.sub(
         rf"{_NOT_WORD_BEFORE}([{_LETTER}][\u0307\u0308]?)(\d+[xy]?){_NOT_WORD_AFTER}",
@@ -227,8 +235,8 @@ def environment(directory: Path = TEMPLATES) -> jinja2.Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters["md"] = _md
-    env.filters["md_plain"] = _md_plain
+    env.filters["md"] = _md_plain  # untrusted text (names, ids): escaped, never typeset
+    env.filters["mdtex"] = _md
     env.filters["fence"] = _fence
     env.filters["tex"] = _html
     env.filters["sub"] = _html  # the key's older name of the filter

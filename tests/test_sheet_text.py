@@ -36,7 +36,7 @@ FORBIDDEN = {
     "unit deg": r"\d\s*deg\b",
     "transcription note": r"printed '|\bOCR\b|decimal comma",
     "unknown as a given": r"≠ 0 \(unknown\)",
-    "key = value: text": r"\b(relation|plane|spring|initial|forces|moments|viscosity) = ",
+    "key = value: text": r"\b(relation|plane|spring|initial|forces|moments|viscosity|data) = ",
     "next to this sheet": r"next to this sheet",
     "≠ spelled !=": r"!=",
 }
@@ -225,6 +225,8 @@ def test_html_is_well_formed(sheets: list[Rendered]) -> None:
         ("the pin, spin, 8.1 variant 11", "the pin, spin, 8.1 variant 11"),
         ("a1 > g", "a<sub>1</sub> &gt; g"),
         ("T_1-2 = 0.9 G", "T<sub>1-2</sub> = 0.9 G"),
+        ("r2 = 2*r3", "r<sub>2</sub> = 2 r<sub>3</sub>"),
+        ("r2 = 2r3", "r<sub>2</sub> = 2r<sub>3</sub>"),
     ],
 )
 def test_typesetting(code: str, textbook_html: str) -> None:

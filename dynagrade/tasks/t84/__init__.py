@@ -87,7 +87,7 @@ class Task84(EngineTask):
             ("i2x", "i2x"),
             ("i3x", "i3x"),
             ("f", "f"),
-            ("supplementary", "data"),
+            ("supplementary", ""),  # relations between radii, printed as they are
         ):
             if getattr(row, col) is not None:
                 data.append(DataRow(symbol=label, text=str(getattr(row, col))))
