@@ -114,8 +114,7 @@ def answer_template(data: SheetData, student: Student) -> str:
     ]
     for row in data.asked:
         unit = "" if row.unit in ("", "—") else f", in {row.unit}"
-        what = f"{row.symbol}: {row.meaning}" if row.symbol else row.meaning
-        lines.append(f"  {row.name}:   # {what}{unit}")
+        lines.append(f"  {row.name}:   # {row.symbol}: {row.meaning}{unit}")
     return "\n".join(lines) + "\n"
 
 
@@ -149,16 +148,15 @@ def generate(task_ids: list[str], roster: Path, out: Path, *, seed: int = 0) -> 
             name = safe_name(student.id)
             template = answer_template(data, student)
             figure_rel = f"../../figures/{task_id}/{safe_name(variant)}.svg"
-            answer_rel = f"answers/{task_id}/{name}.yaml"
             sheet_base = out / "sheets" / task_id / name
             for fmt in sheets.FORMATS:
                 text = sheets.render_sheet(
                     data, student_id=student.id, student_name=student.name,
                     answer_template=template, fmt=fmt, figure_file=figure_rel,
-                    answer_file=answer_rel,
+                    answer_file=f"answers/{task_id}/{name}.yaml",
                 )  # fmt: skip
                 write_atomic(sheet_base.with_suffix(f".{fmt}"), text)
-            template_path = out / answer_rel
+            template_path = out / "answers" / task_id / f"{name}.yaml"
             write_atomic(template_path, template)
             assignments.append(Assignment(
                 id=student.id, name=student.name, task=task_id, variant=variant,

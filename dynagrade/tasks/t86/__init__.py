@@ -92,8 +92,8 @@ class Task86(EngineTask):
         if sol.direction is not None:
             assumptions.append("Friction: write it for the sense of sliding at the start (the "
                                "equations hold while that sense lasts).")  # fmt: skip
-        asked = [AskedRow(name="equations", symbol="",
-                          meaning=f"the differential equations of motion in {row.q1}, {row.q2}",
+        asked = [AskedRow(name="equations", symbol="Equations of motion",
+                          meaning=f"the differential equations in {row.q1}, {row.q2}",
                           unit="")]  # fmt: skip
         help_text = self.text.answer_help
         if sol.laws is not None:
