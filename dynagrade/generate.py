@@ -122,7 +122,6 @@ def answer_template(data: SheetData, student: Student) -> str:
     rows = []
     for row in data.asked:
         unit = "" if row.unit in ("", "—") else f", in {row.unit}"
-<<<<<<< HEAD
         what = f"{row.symbol}: {row.meaning}" if row.symbol else row.meaning
         rows.append((row.name, f"{what}{unit}"))
     return template_text(student.id, student.name, data.task, data.variant, rows)
@@ -143,9 +142,6 @@ def template_text(
         "answers:",
     ]
     lines += [f"  {name}:   # {comment}" for name, comment in rows]
-=======
-        lines.append(f"  {row.name}:   # {row.symbol}: {row.meaning}{unit}")
->>>>>>> sheets
     return "\n".join(lines) + "\n"
 
 
@@ -195,7 +191,6 @@ def generate(
         every = task.variant_ids()
         chosen = assign(students, [v for v in every if v != "example"], seed, allowed=every)
         for student, variant in zip(students, chosen, strict=True):
-<<<<<<< HEAD
             old = kept.pop(student.id, None)
             if old is not None and old.variant == variant:
                 entries.append(old)
@@ -216,39 +211,6 @@ def generate(
     entries = [_complete(e, built) if (e.id, e.task) in new else e for e in entries]
     _write_sheets(out, [e for e in entries if (e.id, e.task) in new], built, students)
     _write_key(out, entries, built)
-=======
-            kid = key_id(task_id, variant)
-            if kid not in keys:
-                scene = task.load(variant)
-                keys[kid] = task.answer_key(scene)
-                data_cache[kid] = task.sheet_data(scene)
-                write_atomic(out / "figures" / task_id / f"{safe_name(variant)}.svg",
-                             data_cache[kid].figure_svg)  # fmt: skip
-            data = data_cache[kid]
-            name = safe_name(student.id)
-            template = answer_template(data, student)
-            figure_rel = f"../../figures/{task_id}/{safe_name(variant)}.svg"
-            sheet_base = out / "sheets" / task_id / name
-            for fmt in sheets.FORMATS:
-                text = sheets.render_sheet(
-                    data, student_id=student.id, student_name=student.name,
-                    answer_template=template, fmt=fmt, figure_file=figure_rel,
-                    answer_file=f"answers/{task_id}/{name}.yaml",
-                )  # fmt: skip
-                write_atomic(sheet_base.with_suffix(f".{fmt}"), text)
-            template_path = out / "answers" / task_id / f"{name}.yaml"
-            write_atomic(template_path, template)
-            assignments.append(Assignment(
-                id=student.id, name=student.name, task=task_id, variant=variant,
-                sheet=str(sheet_base.with_suffix(".html").relative_to(out)),
-                answer_template=str(template_path.relative_to(out)),
-            ))  # fmt: skip
-            key_entries.append(
-                sheets.key_entry(keys[kid], data, student_id=student.id, student_name=student.name)
-            )
-    write_atomic(out / "key.html", sheets.render_key(key_entries, fmt="html"))
-    write_atomic(out / "key.md", sheets.render_key(key_entries, fmt="md"))
->>>>>>> sheets
     manifest = Manifest(
         dynagrade=__version__,
         seed=seed, tasks=tuple(tasks), policy=earlier.policy if earlier else UnitPolicy(),
