@@ -69,7 +69,6 @@ app = App(
     add_completion=False,
     no_args_is_help=True,
     context_settings={"help_option_names": ["-h", "--help"]},
-    help="Auto-grading homework engine for Dolgov's Theoretical Mechanics, section 8.",
     epilog="Examples:  dynagrade tasks  ·  dynagrade solve 8.1 4  ·  dynagrade demo --out demo-out",
 )
 

@@ -200,3 +200,29 @@ def test_the_task_interface_goes_through_the_cache(cache_dir, monkeypatch):
     assert task.cached("key", task.path("1"))
     monkeypatch.setattr(task.inner, "answer_key", lambda s: pytest.fail("not from the cache"))
     assert task.answer_key(task.load("1")) == key
+
+
+def test_a_validated_file_is_not_validated_again_until_it_changes(cache_dir, tmp_path, monkeypatch):
+    task = get_task("8.4")
+    mine = tmp_path / "v01.yaml"
+    shutil.copy(VARIANTS / "8.4" / "v01.yaml", mine)
+    shutil.copy(VARIANTS / "8.4" / "table.yaml", tmp_path / "table.yaml")
+    assert task.load_file(mine) == mine  # validated, and recorded as valid
+    real = task.inner.load_file
+    monkeypatch.setattr(task.inner, "load_file", lambda p: pytest.fail("validated again"))
+    assert task.load_file(mine) == mine
+    edited = tmp_path / "v01-edited.yaml"  # a new name: the task memoizes its models by path
+    edited.write_text(mine.read_text(encoding="utf-8") + "\nunknown_key: 1\n", encoding="utf-8")
+    monkeypatch.setattr(task.inner, "load_file", real)
+    with pytest.raises(ValueError, match="unknown_key"):
+        task.load_file(edited)
+
+
+def test_a_scene_that_is_not_its_file_is_always_loaded(cache_dir, monkeypatch):
+    task = get_task("8.1")
+    first = task.load("4")
+    assert not isinstance(first, Path)
+    calls = []
+    real = task.inner.load_file
+    monkeypatch.setattr(task.inner, "load_file", lambda p: calls.append(p) or real(p))
+    assert task.load("4") == first and len(calls) == 1

@@ -35,7 +35,9 @@ MODULES = {f"8.{n}": f"dynagrade.tasks.t8{n}" for n in range(1, 7)}
 """Task id -> the module whose ``TASK`` implements it."""
 SHARED = ("task.yaml", "table.yaml", "schemes.yaml")
 """The files of a task's folder that every variant's answers may depend on."""
-KINDS = ("key", "figure", "sheet", "check")
+VALID = "valid"
+"""Cache kind recording that a variant file passed its task's validation."""
+SCENE_IS_FILE = b"the scene is the file"
 
 
 class CheckResult(Protocol):
@@ -145,12 +147,24 @@ class CachedTask:
     # ------------------------------------------------------------------ the TaskType interface
 
     def load(self, variant: str) -> object:
-        """Return the scene of a bundled variant (validated by the task)."""
-        return self._remember(self.inner.load(variant), self.path(variant))
+        """Return the scene of a bundled variant (validated by the task, see :meth:`load_file`)."""
+        return self.load_file(self.path(variant))
 
     def load_file(self, path: Path) -> object:
-        """Return the scene of a variant file (validated by the task)."""
-        return self._remember(self.inner.load_file(path), path)
+        """Return the scene of a variant file, validated by the task.
+
+        Where the task's scene is the file itself (8.2-8.6) and the cache records that this very
+        file passed validation under this very code, the file is returned as is: validating it
+        again (YAML, records, the table) would give the same answer at the cost of importing the
+        task's solvers.
+        """
+        if cache.enabled() and cache.read(VALID, self.digest(VALID, path)) == SCENE_IS_FILE:
+            return path
+        scene = self.inner.load_file(path)
+        if cache.enabled():
+            mark = SCENE_IS_FILE if scene == path else b"a scene object"
+            cache.write(VALID, self.digest(VALID, path), mark)
+        return self._remember(scene, path)
 
     def answer_key(self, scene: object) -> AnswerKey:
         """Return the scene's answer key, from the cache when the scene came from a file."""
