@@ -850,11 +850,24 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="with --install: check only these tasks (comma-separated; default every task)",
     )
+    ap.add_argument(
+        "--sections",
+        default=",".join(SECTIONS),
+        help=f"with --install: which figures (comma-separated from {','.join(SECTIONS)})",
+    )
+    ap.add_argument(
+        "--roster-variants",
+        type=int,
+        default=None,
+        help="with --install: the generate roster cycles variants 1..K (default: all drawn)",
+    )
     args = ap.parse_args(argv)
     if args.install:
         install_figures(args.out, runs=args.repeats or 5, students=args.students or 300,
                         check_runs=1 if args.quick else 3,
-                        check_tasks=args.check_tasks.split(",") if args.check_tasks else None)  # fmt: skip
+                        check_tasks=args.check_tasks.split(",") if args.check_tasks else None,
+                        sections=tuple(args.sections.split(",")),
+                        roster_variants=args.roster_variants)  # fmt: skip
         return 0
     repeats = args.repeats or (1 if args.quick else 5)
     budget = args.budget if args.budget is not None else (3.0 if args.quick else 15.0)
@@ -1300,10 +1313,23 @@ def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, f
     return out
 
 
+SECTIONS = ("solve", "generate", "check", "grade")
+
+
 def install_figures(
-    out: Path, runs: int, students: int, check_runs: int, check_tasks: list[str] | None = None
+    out: Path,
+    runs: int,
+    students: int,
+    check_runs: int,
+    check_tasks: list[str] | None = None,
+    sections: tuple[str, ...] = SECTIONS,
+    roster_variants: int | None = None,
 ) -> dict:
-    """The figures of issue 12: warm solve, warm generate, check on 1 vs 2 cores, grading cost."""
+    """The figures of issue 12: warm solve, warm generate, check on 1 vs 2 cores, grading cost.
+
+    ``roster_variants`` K gives the generate roster a variant column cycling 1..K (fewer keys to
+    build cold; the warm run renders and writes as many sheets); None lets every variant be drawn.
+    """
     import yaml
 
     from dynagrade.tasks.registry import tasks
@@ -1320,101 +1346,115 @@ def install_figures(
     tmp = Path(scratch.name)
     warm = tmp / "cache-warm"
 
-    print("1/4 solve T 1 with a warm cache, per task ...", flush=True)
-    result["python_startup"] = {
-        "median_s": statistics.median(_timed_python("pass") for _ in range(runs))
-    }
-    result["import_cli"] = {
-        "median_s": statistics.median(_timed_python("import dynagrade.cli") for _ in range(runs))
-    }
-    solve = {}
-    for task in tasks():
-        _cli(["solve", task, "1"], warm)  # fills the cache
-        solve[task] = _median_of(runs, lambda task=task: _cli(["solve", task, "1"], warm))
+    if "solve" in sections:
+        print("1/4 solve T 1 with a warm cache, per task ...", flush=True)
+        result["python_startup"] = {
+            "median_s": statistics.median(_timed_python("pass") for _ in range(runs))
+        }
+        result["import_cli"] = {
+            "median_s": statistics.median(
+                _timed_python("import dynagrade.cli") for _ in range(runs)
+            )
+        }
+        solve = {}
+        for task in tasks():
+            _cli(["solve", task, "1"], warm)  # fills the cache
+            solve[task] = _median_of(runs, lambda task=task: _cli(["solve", task, "1"], warm))
+            print(
+                f"    {task}: {solve[task]['median_s']:.3f} s (CPU {solve[task]['cpu_median_s']:.3f} s)",
+                flush=True,
+            )
+        result["solve_warm"] = solve
+
+    if "generate" in sections:
+        print(f"2/4 generate of six tasks for {students} students, warm ...", flush=True)
+        roster = tmp / "roster.csv"
+        with roster.open("w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh)
+            w.writerow(["id", "name", "variant"] if roster_variants else ["id", "name"])
+            for i in range(students):
+                fixed = [str(1 + i % roster_variants)] if roster_variants else []
+                w.writerow([f"s{i:04d}", f"Student {i}", *fixed])
+        args = ["generate", *(a for t in tasks() for a in ("--task", t)), "--roster", str(roster)]
+        cold_s = _cli([*args, "--out", str(tmp / "class-cold")], warm)
+        gen = _median_of(
+            runs, lambda: _cli([*args, "--out", str(tmp / f"class-{time.time_ns()}")], warm)
+        )
+        result["generate_warm"] = {**gen, "students": students, "first_run_s": cold_s,
+                                   "variants_per_task": roster_variants or 30}  # fmt: skip
         print(
-            f"    {task}: {solve[task]['median_s']:.3f} s (CPU {solve[task]['cpu_median_s']:.3f} s)",
+            f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s (CPU {gen['cpu_median_s']:.2f} s)",
             flush=True,
         )
-    result["solve_warm"] = solve
 
-    print(f"2/4 generate of six tasks for {students} students, warm ...", flush=True)
-    roster = tmp / "roster.csv"
-    with roster.open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["id", "name"])
-        w.writerows([f"s{i:04d}", f"Student {i}"] for i in range(students))
-    args = ["generate", *(a for t in tasks() for a in ("--task", t)), "--roster", str(roster)]
-    cold_s = _cli([*args, "--out", str(tmp / "class-cold")], warm)
-    gen = _median_of(
-        runs, lambda: _cli([*args, "--out", str(tmp / f"class-{time.time_ns()}")], warm)
-    )
-    result["generate_warm"] = {**gen, "students": students, "first_run_s": cold_s}
-    print(
-        f"    first run {cold_s:.1f} s, warm median {gen['median_s']:.2f} s (CPU {gen['cpu_median_s']:.2f} s)",
-        flush=True,
-    )
-
-    which = check_tasks or [None]
-    print(
-        f"3/4 check, cold, on 1 and on 2 processes: {check_tasks or 'every task'} ...", flush=True
-    )
-    check: dict = {}
-
-    def check_cold(jobs: int) -> float:
-        fresh = tmp / f"cache-check-{jobs}-{time.time_ns()}"
-        return sum(_cli(["check", *([t] if t else []), "-j", str(jobs)], fresh) for t in which)
-
-    for jobs in (1, 2):
-        check[jobs] = _median_of(check_runs, lambda jobs=jobs: check_cold(jobs))
+    if "check" in sections:
+        which = check_tasks or [None]
         print(
-            f"    -j {jobs}: {check[jobs]['median_s']:.1f} s (CPU {check[jobs]['cpu_median_s']:.1f} s)",
+            f"3/4 check, cold, on 1 and on 2 processes: {check_tasks or 'every task'} ...",
             flush=True,
         )
-    result["check_cold"] = {"tasks": check_tasks or "all", "j1": check[1], "j2": check[2],
-                            "speedup": check[1]["median_s"] / check[2]["median_s"],
-                            "parallel_overhead": check[2]["cpu_median_s"] / check[1]["cpu_median_s"]}  # fmt: skip
+        check: dict = {}
 
-    print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
-    from dynagrade.batch import grade_folder
-    from dynagrade.manifest import load_manifest
+        def check_cold(jobs: int) -> float:
+            fresh = tmp / f"cache-check-{jobs}-{time.time_ns()}"
+            return sum(_cli(["check", *([t] if t else []), "-j", str(jobs)], fresh) for t in which)
 
-    classroom = tmp / "class-1000"
-    roster1000 = tmp / "roster1000.csv"
-    write_roster(roster1000, 1000, [str(v) for v in range(1, 31)])
-    _cli(["generate", "--task", "8.1", "--roster", str(roster1000), "--out", str(classroom)], warm)
-    manifest = load_manifest(classroom / "manifest.json")
-    folder = tmp / "submissions"
-    write_submissions(manifest, folder)
-    files = sorted(folder.iterdir())
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        for jobs in (1, 2):
+            check[jobs] = _median_of(check_runs, lambda jobs=jobs: check_cold(jobs))
+            print(
+                f"    -j {jobs}: {check[jobs]['median_s']:.1f} s (CPU {check[jobs]['cpu_median_s']:.1f} s)",
+                flush=True,
+            )
+        result["check_cold"] = {"tasks": check_tasks or "all", "j1": check[1], "j2": check[2],
+                                "speedup": check[1]["median_s"] / check[2]["median_s"],
+                                "parallel_overhead": check[2]["cpu_median_s"] / check[1]["cpu_median_s"]}  # fmt: skip
 
-    def libyaml() -> float:
-        CPU_SECONDS.append(-time.process_time())
-        t0 = time.perf_counter()
-        for f in files:
-            with contextlib.suppress(yaml.YAMLError, UnicodeDecodeError):
-                yaml.load(f.read_bytes().decode("utf-8"), Loader=loader)  # CSafeLoader: safe
-        CPU_SECONDS[-1] += time.process_time()
-        return time.perf_counter() - t0
+    if "grade" in sections:
+        print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
+        from dynagrade.batch import grade_folder
+        from dynagrade.manifest import load_manifest
 
-    def folder_grade() -> float:
-        CPU_SECONDS.append(-time.process_time())
-        t0 = time.perf_counter()
-        grade_folder(folder, manifest, tmp / f"graded-{time.time_ns()}")
-        CPU_SECONDS[-1] += time.process_time()
-        return time.perf_counter() - t0
+        classroom = tmp / "class-1000"
+        roster1000 = tmp / "roster1000.csv"
+        write_roster(roster1000, 1000, [str(v) for v in range(1, 31)])
+        _cli(
+            ["generate", "--task", "8.1", "--roster", str(roster1000), "--out", str(classroom)],
+            warm,
+        )
+        manifest = load_manifest(classroom / "manifest.json")
+        folder = tmp / "submissions"
+        write_submissions(manifest, folder)
+        files = sorted(folder.iterdir())
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
-    parse = _median_of(runs, libyaml)
-    graded = _median_of(runs, folder_grade)
-    result["grading"] = {
-        "files": len(files), "libyaml_parse": parse, "grade_folder": graded,
-        "ratio": graded["median_s"] / parse["median_s"],
-        "cpu_ratio": graded["cpu_median_s"] / parse["cpu_median_s"], "loader": loader.__name__,
-        "profile_s": _grading_profile(folder, manifest, tmp),
-    }  # fmt: skip
+        def libyaml() -> float:
+            CPU_SECONDS.append(-time.process_time())
+            t0 = time.perf_counter()
+            for f in files:
+                with contextlib.suppress(yaml.YAMLError, UnicodeDecodeError):
+                    yaml.load(f.read_bytes().decode("utf-8"), Loader=loader)  # CSafeLoader: safe
+            CPU_SECONDS[-1] += time.process_time()
+            return time.perf_counter() - t0
+
+        def folder_grade() -> float:
+            CPU_SECONDS.append(-time.process_time())
+            t0 = time.perf_counter()
+            grade_folder(folder, manifest, tmp / f"graded-{time.time_ns()}")
+            CPU_SECONDS[-1] += time.process_time()
+            return time.perf_counter() - t0
+
+        parse = _median_of(runs, libyaml)
+        graded = _median_of(runs, folder_grade)
+        result["grading"] = {
+            "files": len(files), "libyaml_parse": parse, "grade_folder": graded,
+            "ratio": graded["median_s"] / parse["median_s"],
+            "cpu_ratio": graded["cpu_median_s"] / parse["cpu_median_s"], "loader": loader.__name__,
+            "profile_s": _grading_profile(folder, manifest, tmp),
+        }  # fmt: skip
     result["loadavg_at_end"] = os.getloadavg() if hasattr(os, "getloadavg") else None
     out.mkdir(parents=True, exist_ok=True)
-    (out / "install.json").write_text(json.dumps(result, indent=2), encoding="utf-8")
+    name = "install.json" if sections == SECTIONS else f"install-{'-'.join(sections)}.json"
+    (out / name).write_text(json.dumps(result, indent=2), encoding="utf-8")
     scratch.cleanup()
     print_install(result)
     return result
@@ -1431,27 +1471,31 @@ def print_install(r: dict) -> None:
     m = r["machine"]
     print(f"\nmachine: {m['platform']}, {m['cpu_count']} cores, Python {m['python']}, "
           f"load average {m['loadavg_at_start']} at the start, {r['loadavg_at_end']} at the end")  # fmt: skip
-    print(f"python startup {r['python_startup']['median_s']:.3f} s, "
-          f"import dynagrade.cli {r['import_cli']['median_s']:.3f} s")  # fmt: skip
     print("| figure | wall, median | CPU, median | target |")
     print("|---|---|---|---|")
-    for task, t in r["solve_warm"].items():
+    if "solve_warm" in r:
+        print(f"| `python -c pass` / `import dynagrade.cli` | {r['python_startup']['median_s']:.3f} s"
+              f" / {r['import_cli']['median_s']:.3f} s | | |")  # fmt: skip
+    for task, t in r.get("solve_warm", {}).items():
         print(
             f"| `solve {task} 1`, warm cache | {t['median_s']:.3f} s | {t['cpu_median_s']:.3f} s | < 0.5 s |"
         )
-    g = r["generate_warm"]
-    print(f"| `generate` 6 tasks × {g['students']} students, warm (first run {g['first_run_s']:.0f} s) "
-          f"| {g['median_s']:.2f} s | {g['cpu_median_s']:.2f} s | < 10 s |")  # fmt: skip
-    c = r["check_cold"]
-    print(f"| `check {c['tasks']}` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
-          f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | {c['j1']['cpu_median_s']:.0f} s / "
-          f"{c['j2']['cpu_median_s']:.0f} s | ≥ 1.8× |")  # fmt: skip
-    gr = r["grading"]
-    print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
-          f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | "
-          f"{gr['cpu_ratio']:.1f}× | ≤ 5× |")  # fmt: skip
-    for label, secs in gr["profile_s"]:
-        print(f"    {label}: {secs:.2f} s (profiled)")
+    g = r.get("generate_warm")
+    c = r.get("check_cold")
+    gr = r.get("grading")
+    if g:
+        print(f"| `generate` 6 tasks × {g['students']} students, warm (first run {g['first_run_s']:.0f} s) "
+              f"| {g['median_s']:.2f} s | {g['cpu_median_s']:.2f} s | < 10 s |")  # fmt: skip
+    if c:
+        print(f"| `check {c['tasks']}` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
+              f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | {c['j1']['cpu_median_s']:.0f} s / "
+              f"{c['j2']['cpu_median_s']:.0f} s | ≥ 1.8× |")  # fmt: skip
+    if gr:
+        print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
+              f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | "
+              f"{gr['cpu_ratio']:.1f}× | ≤ 5× |")  # fmt: skip
+        for label, secs in gr["profile_s"]:
+            print(f"    {label}: {secs:.2f} s (profiled)")
 
 
 if __name__ == "__main__":
