@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import functools
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import sympy as sp
 import yaml
@@ -153,17 +153,15 @@ def to_si(unit: str) -> float:
 
 
 def _quantity(name: str, text: str, where: str) -> float:
-    """Return a given written as a number and a unit in SI."""
+    """Return a given written as a number and a unit (``"1.5 kN"``) in SI."""
     from dynagrade.units import Q_
 
     try:
-        amount = Q_(text.replace("·", "*").replace(",", "."))
+        amount: Any = Q_(str(text).replace("·", "*").replace(",", "."))
+        return float(amount.to_base_units().magnitude)  # a bare number: a ratio, as it is
     except Exception as exc:  # pint raises many kinds (UndefinedUnitError, TokenError ...)
         raise ValueError(f"{where}: quantities.{name}: {text!r} is not a number with a unit "
                          f"({exc})") from exc  # fmt: skip
-    if not isinstance(amount, Q_):
-        raise ValueError(f"{where}: quantities.{name}: {text!r} has no unit")
-    return float(amount.to_base_units().magnitude)
 
 
 def values(
