@@ -191,10 +191,10 @@ def test_plane_must_match_the_statement(tmp_path):
 
 
 def test_finite_differences_fail_cleanly_when_the_step_is_too_large() -> None:
-    """Fig. 109 moved by ε = 0.1 rad leaves its assembly (the rod cannot reach the guide): the
-    second method says so (StaticsError), never a numpy error or a wrong number; at the default
-    ε it agrees with the first method to 1e-8 (scripts/bench_dynamics.py charts ε from 1e-1 to
-    1e-10: truncation above, round-off below)."""
+    """Fig. 109 moved so far that its fastest body travels twice the drawing's size (the
+    relative step ε = 2) leaves its assembly (the rod cannot reach the guide): the second method
+    says so (StaticsError), never an mpmath error or a wrong number; at the default ε it agrees
+    with the first method to 1e-8."""
     from dynagrade.scene.statics import StaticsError, solve_by_finite_differences
     from dynagrade.tasks import t83
 
@@ -203,6 +203,6 @@ def test_finite_differences_fail_cleanly_when_the_step_is_too_large() -> None:
     row = t83.table(path.parent)[variant.variant]
     vals = t83.values(variant, row)
     with pytest.raises(StaticsError, match="cannot be moved"):
-        solve_by_finite_differences(model, row.determine, vals, 0.1)
+        solve_by_finite_differences(model, row.determine, vals, 2.0)
     exact = t83.solve(path).value
     assert solve_by_finite_differences(model, row.determine, vals) == pytest.approx(exact, rel=1e-8)

@@ -511,20 +511,21 @@ def _newton(kin: Kinematics, qv: Any, z0: list[Any]) -> tuple[list[Any], float]:
     z = mpmath.matrix(z0)
     scale = max([abs(v) for v in z0] + [mpmath.mpf(1)])
     tol = scale * mpmath.mpf(10) ** (-DIGITS + 5)
-    for _ in range(60):
-        r = mpmath.matrix(residual(*z, qv, *p))
-        if mpmath.norm(r, mpmath.inf) < tol:
-            break
-        try:
+    apart = StaticsError(f"the mechanism cannot be moved to q = {float(qv):g}: it comes apart")
+    left = mpmath.inf
+    try:
+        for _ in range(60):
+            r = mpmath.matrix(residual(*z, qv, *p))
+            if any(isinstance(v, mpmath.mpc) or not mpmath.isfinite(v) for v in r):
+                raise apart  # a loop that cannot close: sqrt of a negative number
+            left = mpmath.norm(r, mpmath.inf)
+            if left < tol:
+                break
             z = z - mpmath.lu_solve(mpmath.matrix(jacobian(*z, qv, *p)), r)
-        except ZeroDivisionError as exc:
-            raise StaticsError(f"the mechanism cannot be moved to q = {float(qv):g}: "
-                               "singular") from exc  # fmt: skip
-        if not all(mpmath.isfinite(v) for v in z):
-            break
-    left = mpmath.norm(mpmath.matrix(residual(*z, qv, *p)), mpmath.inf)
-    if not mpmath.isfinite(left) or left > 1e-12 * scale:
-        raise StaticsError(f"the mechanism cannot be moved to q = {float(qv):g}: it comes apart")
+    except (ZeroDivisionError, TypeError, AttributeError, ValueError) as exc:
+        raise apart from exc  # mpmath on a complex or singular intermediate
+    if left > 1e-12 * scale:
+        raise apart
     return list(z), float(left)
 
 
