@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from dynagrade.scene.figure import H, W, _add, draw, layout
+from dynagrade.scene.figure import BOX, H, W, _add, draw, layout, outline
+from dynagrade.scene.figure_svg import seg_dist
 from dynagrade.scene.model import Model, Scene
 from dynagrade.tasks.t82 import solver
 from dynagrade.tasks.t82.scene import table
@@ -96,8 +97,11 @@ def test_v01_thread_goes_straight_down_from_pulley_2_to_block_3(cases) -> None: 
     assert c == pytest.approx((three.centre[0] + three.radius, three.centre[1]), abs=1e-9)
     assert top[0] == pytest.approx(c[0]) and top[1] < two.centre[1] - two.radius
     assert lay.anchors and lay.anchors[0][0] == pytest.approx(top)
-    # Load 4 hangs under block 3: a centre-to-centre segment.
-    assert segs[("3-4", 0)] == (three.centre, lay.shapes["4"].centre)
+    # Load 4 hangs under block 3: from the bottom of its rim (the hook) to the top of the box.
+    hook, top4 = segs[("3-4", 0)]
+    four = lay.shapes["4"]
+    assert hook == pytest.approx((three.centre[0], three.centre[1] + three.radius))
+    assert top4 == pytest.approx((four.centre[0], four.centre[1] - BOX[1] / 2))
     # Load 1 slides on β = 60°: its box is turned with the plane, the plane marked β.
     assert lay.shapes["1"].tilt == pytest.approx(-60.0)
     assert [s.label for s in lay.surfaces] == ["β"]
@@ -131,7 +135,12 @@ def test_84_step_pulley_and_loop(cases) -> None:  # type: ignore[no-untyped-def]
     assert a == pytest.approx(
         (two.centre[0] - 2 * r * math.sin(math.radians(60)), two.centre[1] - r)
     )
-    assert b == lay.shapes["1"].centre
+    # ... and ends on the edge of load 1's box, on the line from the tangent point to its centre.
+    one = lay.shapes["1"]
+    assert b != one.centre
+    assert math.dist(a, b) + math.dist(b, one.centre) == pytest.approx(math.dist(a, one.centre))
+    edges = outline(one)
+    assert min(seg_dist(b, edges[k], edges[(k + 1) % 4]) for k in range(4)) < 1e-6
     assert [s.label for s in lay.surfaces] == ["60°"]
 
 
@@ -149,8 +158,15 @@ def test_82_crank_slider_rod_and_step_rims(cases) -> None:  # type: ignore[no-un
     assert three.inner == pytest.approx(values["r3"] * s)
     # Roller 5 rolls on the horizontal: its surface is R5 under its centre.
     five = lay.shapes["5"]
-    level = [x for x in lay.surfaces if x.ends[0][1] == pytest.approx(five.centre[1] + five.radius)]
-    assert level and level[0].side == pytest.approx((0.0, 1.0))
+    level = [x for x in lay.surfaces if x.body == "5"]
+    assert [x.ends[k][1] for x in level for k in (0, 1)] == pytest.approx(
+        [five.centre[1] + five.radius] * 2
+    )
+    assert level[0].side == pytest.approx((0.0, 1.0))
+    # The 30° incline runs up to the level top where roller 5 rolls: one ridge, both faces.
+    ridge = level[0].ridge
+    assert ridge is not None and ridge in level[0].ends
+    assert [x.ridge for x in lay.surfaces if x.label] == [ridge]
     assert [x.label for x in lay.surfaces if x.label] == ["30°"]
 
 
@@ -163,10 +179,10 @@ def test_forces_and_couples_are_drawn_friction_is_not() -> None:
     ]
     model = Model(Scene.model_validate(data))
     lay = layout(model, V84)
-    ((start, end, text),) = lay.arrows
-    assert text == "m"
+    ((start, end, name, text),) = lay.arrows
+    assert (name, text) == ("m", "m")
     assert math.degrees(math.atan2(-(end[1] - start[1]), end[0] - start[0])) == pytest.approx(150)
-    assert [(c, ccw, t) for c, _, ccw, t in lay.couples] == [
+    assert [(c, ccw, t) for c, _, ccw, _, t in lay.couples] == [
         (lay.shapes["2"].centre, True, "m·r"),
         (lay.shapes["3"].centre, False, "-m·r"),
     ]
@@ -180,7 +196,7 @@ V85 = dict(m1=1.0, m2=2.0, m4=1.0, m6=3.0, l=0.6, r4=0.1, c=2000.0)
 def test_spring_zigzag_to_a_wall_or_to_a_body() -> None:
     model = load("example85.yaml")
     lay = layout(model, V85)
-    ((tip, wall, fixed, text),) = lay.springs
+    ((tip, wall, fixed, text, _),) = lay.springs
     assert fixed and text == "c"
     # K is 3l/4 above the axis of pulley 2 (on rod 6); the anchor lies back along -e (to the left).
     two = lay.shapes["2"].centre
@@ -190,7 +206,7 @@ def test_spring_zigzag_to_a_wall_or_to_a_body() -> None:
     data = yaml.safe_load((SCENES / "example85.yaml").read_text("utf-8"))
     data["forces"][0].update(to="4")
     lay = layout(Model(Scene.model_validate(data)), V85)
-    ((tip, end, fixed, _),) = lay.springs
+    ((tip, end, fixed, _, _),) = lay.springs
     assert not fixed and end == pytest.approx(lay.shapes["4"].centre)
     svg = draw(Model(Scene.model_validate(data)), V85)
     assert "<polyline" in svg and ET.fromstring(svg) is not None
@@ -215,12 +231,14 @@ def test_brake_shoe_presses_on_the_rim() -> None:
     data["forces"].append({"kind": "brake", "body": "2", "press": "m*g", "radius": "2*r", "f": "f"})
     model = Model(Scene.model_validate(data))
     lay = layout(model, V84)
-    ((rim, n, text),) = lay.brakes
+    ((rim, n, name, text),) = lay.brakes
     two = lay.shapes["2"]
-    assert text == "m·g" and math.hypot(*n) == pytest.approx(1.0)
+    # The press m·g is the weight G, as the sheet writes it (never code like m·g).
+    assert (name, text) == ("G", "G") and math.hypot(*n) == pytest.approx(1.0)
     assert rim == pytest.approx(_add(two.centre, n, 2 * V84["r"] * lay.scale))
     assert all(0 < x < W and 0 < y < H for x, y in (rim, _add(rim, n, 58)))
-    assert "m·g" in draw(model, V84)
+    svg = draw(model, V84)
+    assert 'data-role="force" data-name="G"' in svg and "m·g" not in svg
 
 
 def test_force_arrows_are_in_the_bounds() -> None:
@@ -232,8 +250,8 @@ def test_force_arrows_are_in_the_bounds() -> None:
     ]
     lay = layout(Model(Scene.model_validate(data)), V84)
     assert len(lay.arrows) == 4 * len(data["bodies"])
-    for p, q, _ in lay.arrows:
+    for p, q, _, _ in lay.arrows:
         assert all(0 < x < W and 0 < y < H for x, y in (p, q))
         assert q[1] - 6 > 8  # the label above the tip too
-    for c, r, _, _ in lay.couples:
+    for c, r, _, _, _ in lay.couples:
         assert r < c[0] < W - r and r < c[1] < H - r

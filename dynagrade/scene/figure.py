@@ -27,12 +27,10 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
-from xml.sax.saxutils import escape
 
 import sympy as sp
 
 from dynagrade.scene.connections import (
-    Attached,
     Carried,
     CrankSlider,
     End,
@@ -43,11 +41,12 @@ from dynagrade.scene.connections import (
     Thread,
 )
 from dynagrade.scene.expressions import angle, value
+from dynagrade.scene.figure_names import called, carriers, force_letter
 from dynagrade.scene.forces import BrakeShoe, Couple, Push, Spring
 from dynagrade.scene.model import Model
 
-W, H = 480, 360
-ML, MR, MT, MB = 40, 40, 34, 30  # margins (px); each note adds a line at the bottom
+W, H = 560, 400
+ML, MR, MT, MB = 44, 44, 36, 32  # margins (px); each note adds a line at the bottom
 BOX = (26.0, 16.0)  # a load's box (px)
 GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "phi": "φ", "theta": "θ"}
 Pt = tuple[float, float]
@@ -63,6 +62,8 @@ class Shape:
     inner: float = 0.0
     tilt: float = 0.0  # a box's rotation, SVG degrees
     ends: tuple[Pt, Pt] | None = None
+    arms: tuple[Pt, ...] = ()  # a cage: the centres of what it carries
+    poly: tuple[Pt, ...] = ()  # a hull: its outline
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,9 @@ class Surface:
     side: Pt
     label: str
     moving: bool = False
+    name: str = ""  # the angle's parameter (alpha), if it has one
+    body: str = ""  # the body that moves on it
+    ridge: Pt | None = None  # where it meets another face (a wedge's top)
 
 
 @dataclass(frozen=True)
@@ -90,10 +94,12 @@ class Layout:
     surfaces: tuple[Surface, ...]
     supports: tuple[str, ...]
     pins: tuple[Pt, ...]
-    arrows: tuple[tuple[Pt, Pt, str], ...]
-    couples: tuple[tuple[Pt, float, bool, str], ...]  # centre, radius, counter-clockwise, text
-    springs: tuple[tuple[Pt, Pt, bool, str], ...] = ()  # body point, other end, a wall, label
-    brakes: tuple[tuple[Pt, Pt, str], ...] = ()  # rim point, outward unit (px), the press
+    arrows: tuple[tuple[Pt, Pt, str, str], ...]  # tail, tip, name (G4), text (G₄)
+    couples: tuple[tuple[Pt, float, bool, str, str], ...]  # centre, radius, ccw, name, text
+    springs: tuple[tuple[Pt, Pt, bool, str, str], ...] = ()  # body point, end, a wall, c, name
+    brakes: tuple[tuple[Pt, Pt, str, str], ...] = ()  # rim point, outward unit, press name, text
+    ev: Any = None  # the numbers (:class:`_Eval`) and the world (:class:`_World`) it came from
+    world: Any = None
 
     def px(self, p: Pt) -> Pt:
         """Return the SVG point of a world point (m, y up)."""
@@ -192,6 +198,8 @@ def _world(model: Model, ev: _Eval) -> _World:
             w.rims.setdefault(c.b, []).append(ev.val(c.rb))
         elif isinstance(c, (Slides, Rolls)):
             rolling = ev.val(c.radius) if isinstance(c, Rolls) else None
+            if rolling is not None:  # a roller touches its plane: its rim is the rolling one
+                w.rims.setdefault(c.body, []).append(rolling)
             w.lines[c.body] = (ev.unit(c.angle), rolling, c.angle)
         elif isinstance(c, CrankSlider):
             w.lines[c.slider] = (ev.unit(c.angle), None, c.angle)
@@ -204,6 +212,12 @@ def _world(model: Model, ev: _Eval) -> _World:
     for f in model.scene.forces:  # a spring's point on a wheel is a rim of it too
         if isinstance(f, Spring) and f.radius is not None and f.body in full:
             w.rims.setdefault(f.body, []).append(ev.val(f.radius))
+    lengths = {b.name: ev.val(b.length) for b in model.scene.bodies if b.length is not None}
+    rod_reach: dict[str, float] = {}
+    for c in model.scene.connections:
+        if isinstance(c, Carried) and c.rigid and c.body in lengths:
+            reach = abs(ev.val(c.radius)) + lengths[c.body] / 2
+            rod_reach[c.carrier] = max(rod_reach.get(c.carrier, 0.0), reach)
     for b in model.scene.bodies:
         x, y, th = full[b.name]
         if b.shape == "rod" and b.name not in w.rods:
@@ -214,8 +228,13 @@ def _world(model: Model, ev: _Eval) -> _World:
         elif b.shape not in ("point", "rod"):
             rims = w.rims.get(b.name) or [ev.val(b.gyration)] if b.radius is None else []
             w.radius[b.name] = ev.val(b.radius) if b.radius is not None else max(rims)
-            # Draw the wheel out to its largest rim (a spring may act on a larger step).
-            w.radius[b.name] = max([w.radius[b.name], *w.rims.get(b.name, [])])
+            # Draw the wheel out to its largest rim (a spring may act on a larger step), but
+            # not out to the tip of a rod welded to it (a link tied there, "radius l").
+            reach = rod_reach.get(b.name, 0.0)
+            steps = [r for r in w.rims.get(b.name, []) if b.radius is None or r > reach + 1e-9]
+            w.radius[b.name] = max([w.radius[b.name], *steps])
+            w.rims[b.name] = [r for r in w.rims.get(b.name, [])
+                              if r <= w.radius[b.name] + 1e-12]  # fmt: skip
     return w
 
 
@@ -261,9 +280,10 @@ def _surface_bodies(w: _World) -> list[str]:
             if rolling is not None or (n not in w.radius and abs(e[0]) > 1e-6)]  # fmt: skip
 
 
-def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str, bool]]:
-    """Return the slide/roll surfaces (world ends, ground side, angle label, under a box)."""
-    out: list[tuple[Pt, Pt, Pt, str, bool]] = []
+def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str, bool, str]]:
+    """Return the slide/roll surfaces (world ends, ground side, angle label, under a box, the
+    angle's parameter)."""
+    out: list[tuple[Pt, Pt, Pt, str, bool, str]] = []
     for name, (e, rolling, text) in w.lines.items():
         if rolling is not None:
             side, foot, boxed = (e[1], -e[0]), rolling, False
@@ -277,14 +297,23 @@ def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str
         label = "" if label in {t[3] for t in out} else label  # each angle is marked once
         back, ahead = (2.5 * ext if label and up else ext for up in (e[1] > 0, e[1] < 0))
         ends = (_add(mid, e, -foot - back), _add(mid, e, foot + ahead))  # room below for α
-        out.append((*ends, side, label, boxed))
+        names = sorted(str(x) for x in value(text, model.symbols, "figure").free_symbols)
+        out.append((*ends, side, label, boxed, names[0] if names and label else ""))
     return out
 
 
 def layout(
-    model: Model, values: Mapping[str, float], q: Sequence[float] | None = None, *, notes: int = 0
+    model: Model,
+    values: Mapping[str, float],
+    q: Sequence[float] | None = None,
+    *,
+    notes: int = 0,
+    text: str = "",
 ) -> Layout:
-    """Place the scene at q (default 0), uniformly scaled to fit the canvas with margins."""
+    """Place the scene at q (default 0), uniformly scaled to fit the canvas with margins.
+
+    ``text`` (the variant's title and picture) says what a point body looks like where the
+    scene cannot ("rod 6", "heavy thread 3")."""
     ev = _Eval(model, values, q or [0.0] * len(model.q))
     w = _world(model, ev)
     raw = _segments(model, ev, w)
@@ -307,12 +336,13 @@ def layout(
             anchors.append((far, d))
             threads.append((name, j, pa or far, pb or far))
     span = max(box[1] - box[0], box[3] - box[2], 1e-6)
-    coils: list[tuple[Pt, Pt, bool, str]] = []
+    coils: list[tuple[Pt, Pt, bool, str, str]] = []
     for f, tip in zip(springs, tips, strict=True):
         if f.to is not None:
-            coils.append((tip, _point(ev, w, f.to, f.to_radius, f.to_angle), False, _math(f.c)))
+            other = _point(ev, w, f.to, f.to_radius, f.to_angle)
+            coils.append((tip, other, False, _math(f.c), f.name))
         else:  # a fixed anchor a quarter of the scene's size back from the point, against e
-            coils.append((tip, _add(tip, ev.unit(f.angle), -0.25 * span), True, _math(f.c)))
+            coils.append((tip, _add(tip, ev.unit(f.angle), -0.25 * span), True, _math(f.c), f.name))
     surf = _surfaces(model, w, 0.12 * span)
     lines_w = [t[2:] for t in threads] + list(w.rods.values())
     shoes = [(f, _shoe(w, f.body, ev.val(f.radius), lines_w))
@@ -321,72 +351,264 @@ def layout(
     world += [c[1] for c in coils]
     # Points a fixed number of px off a world point (arrows, couples, shoes): (world, px offset).
     extra = [(p, (0.0, 0.0)) for p in world]
+    for p in world:  # room for labels and marks around everything
+        extra += [(p, (28.0, 0.0)), (p, (-28.0, 0.0)), (p, (0.0, 22.0)), (p, (0.0, -22.0))]
     for force in model.scene.forces:
         rw = w.radius.get(force.body, 0.0)
         rb = 0.0 if force.body in w.radius or force.body in w.rods else BOX[0] / 2
         if isinstance(force, Push) and force.radius is not None:  # at a point of the body
             e = ev.unit(force.angle)
             extra.append(
-                (_point(ev, w, force.body, force.radius, force.at), (e[0] * 58, -e[1] * 58))
+                (_point(ev, w, force.body, force.radius, force.at), (e[0] * 70, -e[1] * 70))
             )
         elif isinstance(force, Push):
             e = ev.unit(force.angle)
-            extra.append((_add(w.pose[force.body], e, rw), (e[0] * (rb + 58), -e[1] * (rb + 58))))
+            extra.append((_add(w.pose[force.body], e, rw), (e[0] * (rb + 70), -e[1] * (rb + 70))))
         elif isinstance(force, Couple):
             for d in ((1, 1), (-1, -1)):
                 extra.append(
-                    (_add(w.pose[force.body], d, rw), (d[0] * (rb + 14), -d[1] * (rb + 14)))
+                    (_add(w.pose[force.body], d, rw), (d[0] * (rb + 30), -d[1] * (rb + 30)))
                 )
     for _brake, (rim, n) in shoes:
-        extra.append((rim, (n[0] * 60, -n[1] * 60)))
-    aw, ah = W - ML - MR, H - MT - MB - 12 * notes
+        extra.append((rim, (n[0] * 72, -n[1] * 72)))
+    aw, ah = W - ML - MR, H - MT - MB - 16 * notes
     s, origin = _fit(extra, aw, ah)
     px = Layout(s, origin, {}, (), (), (), (), (), (), ()).px
+    kinds = {b.name: called(text, b.name) for b in model.scene.bodies}
+    riders = carriers(model.scene)
     shapes: dict[str, Shape] = {}
     for b in model.scene.bodies:
         c = px(w.pose[b.name])
         if b.name in w.rods:
             shapes[b.name] = Shape("rod", c, ends=(px(w.rods[b.name][0]), px(w.rods[b.name][1])))
         elif b.name in w.radius:
-            r, small = w.radius[b.name], min(w.rims.get(b.name, [math.inf]))
+            r, small = w.radius[b.name], min(w.rims.get(b.name) or [math.inf])
             shapes[b.name] = Shape("circle", c, s * r, s * small if small < r * 0.999 else 0.0)
         else:
             e = w.lines[b.name][0] if b.name in w.lines else (1.0, 0.0)
             level = abs(e[0]) < 1e-6  # a hanging load
             tilt = 0.0 if level else 90 - (math.degrees(math.atan2(e[1], e[0])) + 90) % 180
-            shapes[b.name] = Shape("box", c, tilt=tilt)
+            shapes[b.name] = _point_shape(b.name, c, tilt, kinds[b.name], model, ev, w, px)
     surfaces = []
     moving = {(t[0], t[1]) for t, name in zip(surf, _surface_bodies(w), strict=True)
               if name in w.carried}  # fmt: skip
-    for p, p2, (nx, ny), label, boxed in surf:
+    owner = dict(zip([(t[0], t[1]) for t in surf], _surface_bodies(w), strict=True))
+    for p, p2, (nx, ny), label, boxed, pname in surf:
         shift = BOX[1] / 2 if boxed else 0.0
         ends = (_add(px(p), (nx, -ny), shift), _add(px(p2), (nx, -ny), shift))
-        surfaces.append(Surface(ends, (nx, -ny), label, moving=(p, p2) in moving))
+        surfaces.append(Surface(ends, (nx, -ny), label, moving=(p, p2) in moving,
+                                name=pname, body=owner[(p, p2)]))  # fmt: skip
+    surfaces = _join(surfaces)
+    for name in riders:  # a body others ride on: its outline takes in their faces
+        if shapes[name].kind == "box" and any(r in w.lines for r in riders[name]):
+            shapes[name] = _hull(shapes[name], name, riders[name], surfaces)
     arrows: list[Any] = []
     couples: list[Any] = []
     for force in model.scene.forces:
         sh = shapes[force.body]
         r = sh.radius or BOX[0] / 2
-        if isinstance(force, Push) and force.radius is not None:
+        if isinstance(force, Push):
             d = (ev.unit(force.angle)[0], -ev.unit(force.angle)[1])
-            at = px(_point(ev, w, force.body, force.radius, force.at))
-            arrows.append((at, _add(at, d, 44), _math(force.magnitude)))
-        elif isinstance(force, Push):
-            d = (ev.unit(force.angle)[0], -ev.unit(force.angle)[1])
-            arrows.append(
-                (_add(sh.centre, d, r), _add(sh.centre, d, r + 44), _math(force.magnitude))
-            )
+            fname, ftext = force_letter(force.magnitude)
+            if force.radius is not None:
+                at = px(_point(ev, w, force.body, force.radius, force.at))
+                arrows.append((at, _add(at, d, 50), fname, ftext))
+            elif sh.kind == "circle":  # at the axle: from the centre out across the rim
+                arrows.append((sh.centre, _add(sh.centre, d, r + 46), fname, ftext))
+            else:
+                start = _edge(sh, sh.centre, _add(sh.centre, d, 100))
+                arrows.append((start, _add(start, d, 46), fname, ftext))
         elif isinstance(force, Couple):
-            couples.append((sh.centre, r + 9, ev.val(force.moment) >= 0, _math(force.moment)))
-    brakes = [(px(rim), (n[0], -n[1]), _math(force.press)) for force, (rim, n) in shoes]
+            fname, ftext = force_letter(force.moment)
+            ccw = ev.val(force.moment) >= 0
+            couples.append((sh.centre, r + 11, ccw, fname, ftext))
+    brakes = [(px(rim), (n[0], -n[1]), *force_letter(force.press)) for force, (rim, n) in shoes]
     supports = tuple(c.body for c in model.scene.connections if isinstance(c, Fixed))
+    segments = _clip_threads(model, threads, shapes, px)
+    coil_px = []
+    for a, b, wall, ctext, cname in coils:
+        pa, pb = px(a), px(b)
+        sh = shapes.get(next(f.body for f in springs if f.name == cname))
+        if sh is not None and sh.kind in ("box", "hull") and math.dist(pa, sh.centre) < 1e-6:
+            pa = _edge(sh, pa, pb)
+        coil_px.append((pa, pb, wall, ctext, cname))
     return Layout(
-        s, origin, shapes,
-        tuple((n, j, px(a), px(b)) for n, j, a, b in threads),
+        s, origin, shapes, tuple(segments),
         tuple((px(p), (d[0], -d[1])) for p, d in anchors),
         tuple(surfaces), supports, tuple(px(p) for p in w.pins), tuple(arrows), tuple(couples),
-        tuple((px(a), px(b), wall, text) for a, b, wall, text in coils), tuple(brakes),
+        tuple(coil_px), tuple(brakes), ev=ev, world=w,
     )  # fmt: skip
+
+
+def _join(surfaces: list[Surface]) -> list[Surface]:
+    """Join fixed faces that meet near their ends into wedges: each runs to the ridge.  The
+    pairs that need the least extension go first; a face is joined once."""
+    out = list(surfaces)
+    pairs = []
+    for i, a in enumerate(out):
+        for k in range(i + 1, len(out)):
+            b = out[k]
+            x = None if a.moving or b.moving else _meet(a.ends, b.ends)
+            if x is None:
+                continue
+            ia = min((0, 1), key=lambda j: math.dist(a.ends[j], x))
+            ib = min((0, 1), key=lambda j: math.dist(b.ends[j], x))
+            da, db = math.dist(a.ends[ia], x), math.dist(b.ends[ib], x)
+            if da > 1.5 * math.dist(*a.ends) or db > 1.5 * math.dist(*b.ends):
+                continue
+            # the ridge must lie on the far side of both grounds (a wedge, not a valley)
+            if (x[0] - a.ends[ia][0]) * a.side[0] + (x[1] - a.ends[ia][1]) * a.side[1] > 1:
+                continue
+            pairs.append((da + db, i, k, ia, ib, x))
+    joined: set[int] = set()
+    for _, i, k, ia, ib, x in sorted(pairs):
+        if i in joined or k in joined:
+            continue
+        joined |= {i, k}
+        for n, j in ((i, ia), (k, ib)):
+            f = out[n]
+            ends = (x, f.ends[1]) if j == 0 else (f.ends[0], x)
+            out[n] = Surface(ends, f.side, f.label, f.moving, f.name, f.body, ridge=x)
+    return out
+
+
+def _meet(p: tuple[Pt, Pt], q: tuple[Pt, Pt]) -> Pt | None:
+    """Return where the lines through two segments meet (None if parallel)."""
+    (x1, y1), (x2, y2) = p
+    (x3, y3), (x4, y4) = q
+    den = (x1 - x2) * (y3 - y4) - (y1 - y2) * (x3 - x4)
+    if abs(den) < 1e-6 * max(math.dist(*p) * math.dist(*q), 1e-9):
+        return None
+    t = ((x1 - x3) * (y3 - y4) - (y1 - y3) * (x3 - x4)) / den
+    return x1 + t * (x2 - x1), y1 + t * (y2 - y1)
+
+
+def _point_shape(name: str, c: Pt, tilt: float, kind: str | None, model: Model, ev: _Eval,
+                 w: _World, px: Any) -> Shape:  # fmt: skip
+    """Return how a body without a radius or length looks: a cage's arms to what it carries, a
+    rod across its spring points ("rod 6"), a piece of heavy thread, or a load's box."""
+    arms = [px(w.pose[c2.body]) for c2 in model.scene.connections
+            if isinstance(c2, Carried) and c2.carrier == name and abs(ev.val(c2.radius)) > 1e-9]  # fmt: skip
+    if arms and name not in w.lines:
+        return Shape("arm", c, ends=(c, arms[0]), arms=tuple(arms))
+    if kind == "rod":
+        tips = [px(_point(ev, w, f.body, f.radius, f.at)) for f in model.scene.forces
+                if isinstance(f, Spring) and f.body == name and f.radius is not None]  # fmt: skip
+        if len(tips) >= 2:
+            a, b = max(((p, q) for p in tips for q in tips), key=lambda pq: math.dist(*pq))
+        else:
+            a, b = (c[0] - 40, c[1]), (c[0] + 40, c[1])
+        return Shape("rod", c, ends=(a, b))
+    if kind == "thread":
+        e = w.lines[name][0] if name in w.lines else (1.0, 0.0)
+        u = (e[0], -e[1])
+        return Shape("thread", c, ends=(_add(c, u, -22), _add(c, u, 22)))
+    return Shape("box", c, tilt=tilt)
+
+
+def _hull(sh: Shape, name: str, riders: Sequence[str], surfaces: Sequence[Surface]) -> Shape:
+    """Return a body that carries others on its faces (a plate, a cart, a prism): the convex
+    hull of its box, the faces, and the faces dropped onto its own ground line."""
+    own = [s for s in surfaces if s.body == name]
+    faces = [s for s in surfaces if s.body in riders]
+    # On its own ground the body runs from the faces down to it and takes in its centre and
+    # the foot of its box (where its thread or force acts); elsewhere it keeps its box.
+    pts = list(_box_corners(sh))
+    if own and faces:
+        side = own[0].side
+        pts = [*sorted(pts, key=lambda p: -(p[0] * side[0] + p[1] * side[1]))[:2], sh.centre]
+    for f in faces:
+        pts += list(f.ends)
+        for g in own:  # the face's ends dropped onto the ground line
+            u = _unit(*g.ends)
+            for p in f.ends:
+                t = (p[0] - g.ends[0][0]) * u[0] + (p[1] - g.ends[0][1]) * u[1]
+                pts.append(_add(g.ends[0], u, t))
+    return Shape("hull", sh.centre, tilt=sh.tilt, poly=tuple(_convex(pts)))
+
+
+def _unit(p: Pt, q: Pt) -> Pt:
+    n = math.hypot(q[0] - p[0], q[1] - p[1]) or 1.0
+    return (q[0] - p[0]) / n, (q[1] - p[1]) / n
+
+
+def _convex(points: Sequence[Pt]) -> list[Pt]:
+    """Return the convex hull (Andrew's monotone chain), counter-clockwise in SVG terms."""
+    ps = sorted({(round(x, 6), round(y, 6)) for x, y in points})
+    if len(ps) < 3:
+        return ps
+
+    def cross(o: Pt, a: Pt, b: Pt) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[Pt] = []
+    upper: list[Pt] = []
+    for p in ps:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 1e-9:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(ps):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 1e-9:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def _box_corners(sh: Shape) -> list[Pt]:
+    """Return a box's corners (px), turned by its tilt."""
+    a = math.radians(sh.tilt)
+    u, v = (math.cos(a), math.sin(a)), (-math.sin(a), math.cos(a))
+    hw, hh = BOX[0] / 2, BOX[1] / 2
+    return [_add(_add(sh.centre, u, sx * hw), v, sy * hh)
+            for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]  # fmt: skip
+
+
+def outline(sh: Shape) -> list[Pt]:
+    """Return the closed outline of a box or hull (px)."""
+    return list(sh.poly) if sh.kind == "hull" else _box_corners(sh)
+
+
+def _edge(sh: Shape, c: Pt, toward: Pt) -> Pt:
+    """Return where the ray from c (inside ``sh``) towards ``toward`` leaves the body's
+    outline: a box's or hull's edge, a circle's rim; c itself for a line-like body."""
+    u = _unit(c, toward)
+    if sh.kind == "circle":
+        return _add(sh.centre, u, sh.radius)
+    if sh.kind not in ("box", "hull"):
+        return c
+    poly = outline(sh)
+    best = None
+    for k in range(len(poly)):
+        a, b = poly[k], poly[(k + 1) % len(poly)]
+        d = (b[0] - a[0], b[1] - a[1])
+        den = u[0] * d[1] - u[1] * d[0]
+        if abs(den) < 1e-12:
+            continue
+        t = ((a[0] - c[0]) * d[1] - (a[1] - c[1]) * d[0]) / den
+        v = ((a[0] - c[0]) * u[1] - (a[1] - c[1]) * u[0]) / den
+        if t >= -1e-9 and -1e-9 <= v <= 1 + 1e-9 and (best is None or t < best):
+            best = t
+    if best is None:  # c outside a hull: the nearest corner
+        return min(poly, key=lambda p: math.dist(p, toward))
+    return _add(c, u, best)
+
+
+def _clip_threads(model: Model, threads: Sequence[tuple[str, int, Pt, Pt]],
+                  shapes: Mapping[str, Shape], px: Any) -> list[tuple[str, int, Pt, Pt]]:  # fmt: skip
+    """Return the thread segments in px, an end at a body's centre moved to its outline (a
+    box's edge, a movable block's hook on the rim)."""
+    ends = {(c.name, j): (seg.a, seg.b) for c in model.scene.connections if isinstance(c, Thread)
+            for j, seg in enumerate(c.segments)}  # fmt: skip
+    out = []
+    for name, j, a, b in threads:
+        pa, pb = px(a), px(b)
+        ea, eb = ends[(name, j)]
+        if ea.body is not None and ea.radius is None and ea.body in shapes:
+            pa = _edge(shapes[ea.body], pa, pb)
+        if eb.body is not None and eb.radius is None and eb.body in shapes:
+            pb = _edge(shapes[eb.body], pb, pa)
+        out.append((name, j, pa, pb))
+    return out
 
 
 def _fit(points: Sequence[tuple[Pt, Pt]], aw: float, ah: float) -> tuple[float, Pt]:
@@ -427,135 +649,6 @@ def _shoe(w: _World, body: str, radius: float, lines: Sequence[tuple[Pt, Pt]]) -
     return _add(c, n, radius), n
 
 
-# --------------------------------------------------------------------------- SVG helpers
-
-
-def _text(p: Pt, text: str, anchor: str = "middle", size: int = 12) -> str:
-    width = 0.6 * size * len(text)
-    lo = {"start": 0.0, "middle": width / 2, "end": width}[anchor]
-    x = min(max(p[0], 2 + lo), W - 2 - width + lo)
-    return (f'<text x="{_n(x)}" y="{_n(p[1])}" text-anchor="{anchor}" font-size="{size}" '
-            f'fill="black" stroke="none">{escape(text)}</text>')  # fmt: skip
-
-
-def _circle(c: Pt, r: float, attrs: str) -> str:
-    return f'<circle cx="{_n(c[0])}" cy="{_n(c[1])}" r="{_n(r)}" {attrs}/>'
-
-
-def _line(p: Pt, q: Pt, width: float = 1.0, dash: str = "") -> str:
-    d = f' stroke-dasharray="{dash}"' if dash else ""
-    return f'<path d="M {_pts(p)} L {_pts(q)}" stroke-width="{width}"{d}/>'
-
-
-def _head(q: Pt, u: Pt, head: float = 7.0) -> str:
-    """Return a filled arrow head with its tip at q, pointing along the unit vector u."""
-    b = _add(q, u, -head)
-    h1, h2 = _add(b, (-u[1], u[0]), 0.38 * head), _add(b, (u[1], -u[0]), 0.38 * head)
-    return f'<polygon points="{_pts(q, h1, h2)}" fill="black"/>'
-
-
-def _arrow(p: Pt, q: Pt) -> str:
-    n = math.hypot(q[0] - p[0], q[1] - p[1]) or 1.0
-    u = ((q[0] - p[0]) / n, (q[1] - p[1]) / n)
-    return _line(p, _add(q, u, -6), 1.4) + _head(q, u)
-
-
-def _hatch(p: Pt, q: Pt, side: Pt, step: float = 7.0) -> str:
-    """Return the line p-q with slanted ticks towards ``side`` (a unit vector, px)."""
-    n = math.hypot(q[0] - p[0], q[1] - p[1]) or 1.0
-    u = ((q[0] - p[0]) / n, (q[1] - p[1]) / n)
-    if u[0] * side[1] - u[1] * side[0] < 0:  # ticks lean "backwards" along the line
-        u = (-u[0], -u[1])
-        p, q = q, p
-    t = _add(side, u, -0.7)
-    ticks = [f"M {_pts(_add(p, u, 3 + k * step))} l {_n(6 * t[0])},{_n(6 * t[1])}"
-             for k in range(int((n - 3) // step) + 1)]  # fmt: skip
-    return _line(p, q, 1.6) + f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>'
-
-
-def _couple(c: Pt, r: float, ccw: bool) -> str:
-    """Return a 240° curved arrow about c, counter-clockwise (as seen) or clockwise."""
-    sgn = -1.0 if ccw else 1.0  # SVG angles grow clockwise (y down)
-    a0, a1 = math.radians(-30.0), math.radians(-30.0 + sgn * 240)
-    p, q = _add(c, (math.cos(a0), math.sin(a0)), r), _add(c, (math.cos(a1), math.sin(a1)), r)
-    arc = (
-        f'<path d="M {_pts(p)} A {_n(r)} {_n(r)} 0 1 {int(not ccw)} {_pts(q)}" stroke-width="1.2"/>'
-    )
-    return arc + _head(q, (-sgn * math.sin(a1), sgn * math.cos(a1)))
-
-
-def _support(c: Pt) -> str:
-    """Return a fixed axis: a small triangle under the centre on a hatched base."""
-    base = (c[0] - 8, c[1] + 15), (c[0] + 8, c[1] + 15)
-    tri = f'<polygon points="{_pts(c, *base)}" fill="white" stroke-width="1.1"/>'
-    return tri + _hatch((base[0][0] - 4, base[0][1]), (base[1][0] + 4, base[1][1]), (0.0, 1.0))
-
-
-def _gap(p: Pt, lines: Sequence[tuple[Pt, Pt]]) -> float:
-    """Return the distance (px) from p to the nearest of the line segments."""
-    best = math.inf
-    for a, b in lines:
-        d = (b[0] - a[0], b[1] - a[1])
-        t = ((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / ((d[0] ** 2 + d[1] ** 2) or 1.0)
-        c = _add(a, d, min(max(t, 0.0), 1.0))
-        best = min(best, math.hypot(p[0] - c[0], p[1] - c[1]))
-    return best
-
-
-def _spot(sh: Shape, lines: Sequence[tuple[Pt, Pt]]) -> Pt:
-    """Return where a wheel's label goes: inside a big one, beside a small one, off the lines."""
-    k = sh.radius + 9 if sh.radius < 18 else (max(sh.inner, 6) + sh.radius) / 2
-    spots = [_add(sh.centre, d, 0.71 * k) for d in ((1, 1), (1, -1), (-1, 1), (-1, -1))]
-    return max(spots, key=lambda p: min(_gap(p, lines), 10.0))
-
-
-def _incline(s: Surface) -> str:
-    """Return the angle arc at the lower end of an inclined surface, with its label."""
-    if not s.label:
-        return ""
-    lo, hi = sorted(s.ends, key=lambda p: -p[1])
-    hx = 1.0 if hi[0] > lo[0] else -1.0
-    n = math.hypot(hi[0] - lo[0], hi[1] - lo[1])
-    p, q = _add(lo, (hx, 0.0), 26), _add(lo, ((hi[0] - lo[0]) / n, (hi[1] - lo[1]) / n), 26)
-    arc = f'<path d="M {_pts(p)} A 26.00 26.00 0 0 {int(hx < 0)} {_pts(q)}" stroke-width="0.9"/>'
-    at = (lo[0] + 31 * hx, lo[1] - 3)  # beside the arc's foot, above the horizontal
-    return (_line(lo, _add(lo, (hx, 0.0), 48), 0.6, "3 3") + arc
-            + _text(at, s.label, "start" if hx > 0 else "end"))  # fmt: skip
-
-
-def _spring(a: Pt, b: Pt, wall: bool, text: str) -> str:
-    """Return a zigzag spring from the body point a to b (on a small hatched wall if fixed)."""
-    n = math.hypot(b[0] - a[0], b[1] - a[1]) or 1.0
-    u = ((b[0] - a[0]) / n, (b[1] - a[1]) / n)
-    v = (-u[1], u[0])
-    lead, teeth, amp = min(10.0, 0.2 * n), 8, 5.0
-    pts = [a, _add(a, u, lead)]
-    step = (n - 2 * lead) / (2 * teeth)
-    for k in range(2 * teeth):
-        pts.append(_add(_add(a, u, lead + (k + 0.5) * step), v, amp if k % 2 == 0 else -amp))
-    pts += [_add(b, u, -lead), b]
-    out = f'<polyline points="{_pts(*pts)}" stroke-width="1.1"/>' + _circle(a, 2.2, 'fill="black"')
-    if wall:
-        across = _add((0.0, 0.0), v, 12)
-        out += _hatch(_add(b, across, -1), _add(b, across), u)
-    mid = _add(_add(a, u, n / 2), v, -14 if v[1] <= 0 else 14)
-    return out + _text((mid[0], mid[1] + 4), text)
-
-
-def _brake(rim: Pt, n: Pt, text: str) -> str:
-    """Return a brake shoe on the rim at ``rim`` (outward unit n, px) and its pressing force."""
-    t = (-n[1], n[0])
-    corners = [_add(_add(rim, t, a), n, b) for a, b in ((-11, 0), (11, 0), (11, 8), (-11, 8))]
-    shoe = f'<polygon points="{_pts(*corners)}" fill="lightgray" stroke-width="1.2"/>'
-    tail, tip = _add(rim, n, 48), _add(rim, n, 9)
-    at = _add(tail, n, 10)
-    side = "start" if n[0] > 0.5 else "end" if n[0] < -0.5 else "middle"
-    return shoe + _arrow(tail, tip) + _text((at[0] - 6 * n[0], at[1] + 4), text, side)
-
-
-# --------------------------------------------------------------------------- drawing
-
-
 def draw(
     model: Model,
     values: Mapping[str, float],
@@ -563,69 +656,18 @@ def draw(
     q: Sequence[float] | None = None,
     labels: Mapping[str, str] | None = None,
     notes: Sequence[str] = (),
+    text: str = "",
+    links: Sequence[tuple[str, Pt, Pt]] = (),
 ) -> str:
-    """Return the scene at q (default 0) as a standalone SVG (byte-identical for equal input)."""
-    lay = layout(model, values, q, notes=len(notes))
-    names = {b.name: (labels or {}).get(b.name, b.name) for b in model.scene.bodies}
-    out = [f"<title>{escape(model.scene.title)}</title>"]
-    for link in model.scene.connections:  # a hanger or bracket: thin line between the centres
-        if isinstance(link, Attached) and link.body in lay.shapes and link.to in lay.shapes:
-            a, b = lay.shapes[link.body].centre, lay.shapes[link.to].centre
-            if math.hypot(a[0] - b[0], a[1] - b[1]) > 1.0:
-                out.append(_line(a, b, 0.8))
-    for s in lay.surfaces:
-        if s.moving:
-            inner = (_add(s.ends[0], s.side, 3), _add(s.ends[1], s.side, 3))
-            out += [_line(*s.ends, 1.2), _line(*inner, 0.6), _incline(s)]
-        else:
-            out += [_hatch(*s.ends, s.side), _incline(s)]
-    circles = {n: s for n, s in lay.shapes.items() if s.kind == "circle"}
-    lines = [(a, b) for _, _, a, b in lay.segments]
-    lines += [sh.ends for sh in lay.shapes.values() if sh.ends] + [s.ends for s in lay.surfaces]
-    for sh in circles.values():
-        out.append(_circle(sh.centre, sh.radius, 'fill="white" stroke-width="1.4"'))
-        if sh.inner:
-            out.append(_circle(sh.centre, sh.inner, 'stroke-width="1"'))
-    out += [_support(lay.shapes[n].centre) for n in lay.supports]
-    out += [_line(a, b, 1.1) for _, _, a, b in lay.segments]
-    for p, d in lay.anchors:
-        across = (d[1] * 12, -d[0] * 12)
-        out.append(_hatch(_add(p, across, -1), _add(p, across), d))
-    for name, sh in lay.shapes.items():
-        if sh.kind == "rod" and sh.ends:
-            out.append(_line(*sh.ends, 4.0))
-            (ax, ay), (bx, by) = sh.ends
-            k = math.hypot(bx - ax, by - ay) or 1.0
-            nx, ny = (by - ay) / k, (ax - bx) / k  # across the rod, upwards or to the right
-            nx, ny = (-nx, -ny) if ny > 1e-9 or (abs(ny) <= 1e-9 and nx < 0) else (nx, ny)
-            side = "start" if nx > 0.5 else "middle"
-            at = ((ax + bx) / 2 + 8 * nx, (ay + by) / 2 + 8 * ny + (4 if side == "start" else 0))
-            out.append(_text(at, names[name], side))
-        elif sh.kind == "box":
-            x, y = sh.centre
-            rot = f' transform="rotate({_n(sh.tilt)} {_pts(sh.centre)})"' if sh.tilt else ""
-            out.append(f'<rect x="{_n(x - BOX[0] / 2)}" y="{_n(y - BOX[1] / 2)}" '
-                       f'width="{_n(BOX[0])}" height="{_n(BOX[1])}" fill="white" '
-                       f'stroke-width="1.3"{rot}/>')  # fmt: skip
-            out.append(_text((x, y + 4), names[name], size=11))
-    for name, sh in circles.items():
-        out.append(_circle(sh.centre, 2.2, 'fill="black"'))
-        at = _spot(sh, lines)
-        out.append(_text((at[0], at[1] + 4), names[name]))
-    out += [_circle(p, 2.6, 'fill="white"') for p in lay.pins]
-    for a, b, wall, text in lay.springs:
-        out.append(_spring(a, b, wall, text))
-    for rim, n, text in lay.brakes:
-        out.append(_brake(rim, n, text))
-    for p, q2, text in lay.arrows:
-        out += [_arrow(p, q2), _text((q2[0], q2[1] - 6), text)]
-    for c, r, ccw, text in lay.couples:
-        out += [_couple(c, r, ccw), _text((c[0] + 0.87 * r + 5, c[1] - r / 2 - 3), text, "start")]
-    for k, note in enumerate(notes):
-        out.append(_text((8, H - 8 - 12 * (len(notes) - 1 - k)), note, "start", 10))
-    head = (
-        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {W} {H}" width="{W}" height="{H}" '
-        'font-family="DejaVu Sans, Arial, Helvetica, sans-serif" stroke="black" fill="none">\n'
-        f'<rect x="0" y="0" width="{W}" height="{H}" fill="white" stroke="none"/>'
-    )
-    return head + "\n" + "\n".join(o for o in out if o) + "\n</svg>\n"
+    """Return the scene at q (default 0) as a standalone SVG (byte-identical for equal input):
+    see :mod:`dynagrade.scene.figure_draw`."""
+    from dynagrade.scene.figure_draw import render
+
+    return render(model, values, q=q, labels=labels, notes=notes, text=text, links=links)
+
+
+def _gap(p: Pt, lines: Sequence[tuple[Pt, Pt]]) -> float:
+    """Return the distance from p to the nearest of the line segments."""
+    from dynagrade.scene.figure_svg import seg_dist
+
+    return min((seg_dist(p, a, b) for a, b in lines), default=math.inf)

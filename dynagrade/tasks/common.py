@@ -117,11 +117,14 @@ class EngineTask:
         return model, self.hooks.values(variant, self.hooks.table(path.parent)[variant.variant])
 
     def figure(self, scene: Path) -> str:
-        """Draw the reconstructed scene in its drawn (initial or rest) configuration."""
+        """Draw the reconstructed scene in its drawn (initial or rest) configuration; the
+        variant's title and picture name its points and say what a body looks like."""
         from dynagrade.scene.figure import draw
 
+        variant, _ = self.hooks.model(scene)
         model, vals = self.scene_values(scene)
-        return draw(model, {k: v for k, v in vals.items() if k in model.symbols})
+        return draw(model, {k: v for k, v in vals.items() if k in model.symbols},
+                    text=f"{variant.title}. {variant.picture}")  # fmt: skip
 
     def check(self, scene: Path) -> list[Any]:
         """Run the task's mechanical checks on a variant file."""

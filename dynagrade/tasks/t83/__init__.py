@@ -242,21 +242,21 @@ class Task83(EngineTask):
         row = table(scene.parent)[variant.variant]
         vals = values(variant, row) | {row.determine: solve(scene).value}
         vals = {k: v for k, v in vals.items() if k in model.symbols}
-        svg = draw(model, vals)
-        # The engine's figure draws a crank as its wheel and the pin; add the crank arm, and the
-        # bars of links joined by pins (centre to pin), which it does not know.
+        # The engine draws a crank as its wheel and the pin; the crank arm (centre to pin) and
+        # the bars of links joined by pins (centre to pin) are drawn as parts of their bodies.
         lay = layout(model, vals)
+        world = lay.world
         cranks = [c for c in model.scene.connections if isinstance(c, CrankSlider)]
-        bars = [(lay.shapes[c.crank].centre, pin) for c, pin in zip(cranks, lay.pins, strict=False)]
+        links = [(c.crank, world.pose[c.crank], pin)
+                 for c, pin in zip(cranks, world.pins, strict=False)]  # fmt: skip
         sym = {model.symbols[k]: v for k, v in vals.items()}
         for c in model.scene.connections:
             if isinstance(c, Pin):
-                at = lay.px((float(value(c.x, model.symbols, "figure").subs(sym)),
-                             float(value(c.y, model.symbols, "figure").subs(sym))))  # fmt: skip
-                bars += [(lay.shapes[b].centre, at) for b in (c.body, c.to) if b is not None]
-        lines = [f'<line x1="{a[0]:.2f}" y1="{a[1]:.2f}" x2="{b[0]:.2f}" y2="{b[1]:.2f}" '
-                 'stroke-width="3.0"/>' for a, b in bars]  # fmt: skip
-        return svg.replace("\n</svg>\n", "\n" + "\n".join(lines) + "\n</svg>\n") if lines else svg
+                at = (float(value(c.x, model.symbols, "figure").subs(sym)),
+                      float(value(c.y, model.symbols, "figure").subs(sym)))  # fmt: skip
+                links += [(b, world.pose[b], at) for b in (c.body, c.to) if b is not None]
+        text = ". ".join([variant.title, variant.picture, *variant.configuration])
+        return draw(model, vals, text=text, links=links)
 
     def answer_key(self, scene: Path) -> AnswerKey:  # type: ignore[override]
         """Solve δA = 0 and record the named mistakes."""
