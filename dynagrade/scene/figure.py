@@ -426,11 +426,15 @@ def layout(
     supports = tuple(c.body for c in model.scene.connections if isinstance(c, Fixed))
     segments = _clip_threads(model, threads, shapes, px)
     coil_px = []
-    for a, b, wall, ctext, cname in coils:
-        pa, pb = px(a), px(b)
-        sh = shapes.get(next(f.body for f in springs if f.name == cname))
-        if sh is not None and sh.kind in ("box", "hull") and math.dist(pa, sh.centre) < 1e-6:
-            pa = _edge(sh, pa, pb)
+    for wa, wb, wall, ctext, cname in coils:
+        pa, pb = px(wa), px(wb)
+        holder = shapes.get(next(f.body for f in springs if f.name == cname))
+        if (
+            holder is not None
+            and holder.kind in ("box", "hull")
+            and math.dist(pa, holder.centre) < 1e-6
+        ):
+            pa = _edge(holder, pa, pb)
         coil_px.append((pa, pb, wall, ctext, cname))
     return Layout(
         s, origin, shapes, tuple(segments),
@@ -448,9 +452,10 @@ def _join(surfaces: list[Surface]) -> list[Surface]:
     for i, a in enumerate(out):
         for k in range(i + 1, len(out)):
             b = out[k]
-            x = None if a.moving or b.moving else _meet(a.ends, b.ends)
-            if x is None:
+            met = None if a.moving or b.moving else _meet(a.ends, b.ends)
+            if met is None:
                 continue
+            x: Pt = met
             ia = min((0, 1), key=lambda j: math.dist(a.ends[j], x))
             ib = min((0, 1), key=lambda j: math.dist(b.ends[j], x))
             da, db = math.dist(a.ends[ia], x), math.dist(b.ends[ib], x)

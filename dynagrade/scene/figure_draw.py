@@ -34,7 +34,13 @@ from dynagrade.scene.connections import (
 )
 from dynagrade.scene.expressions import value
 from dynagrade.scene.figure import BOX, H, Layout, Pt, Shape, W, _point, layout, outline
-from dynagrade.scene.figure_names import called, geometric_parameters, named_pairs, named_points
+from dynagrade.scene.figure_names import (
+    POINT,
+    called,
+    geometric_parameters,
+    named_pairs,
+    named_points,
+)
 from dynagrade.scene.figure_svg import (
     SIZE,
     Canvas,
@@ -280,6 +286,8 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
             if math.dist(pa, pb) > 1.0 and lay.shapes[c.body].kind != "rod":
                 cv.add("body", owner, line(pa, pb, 2.0), [(pa, pb)])
                 cv.bars.append((pa, pb))
+    slotted = {c.carrier for c in lay.ev.model.scene.connections
+               if isinstance(c, Slides) and c.carrier is not None}  # fmt: skip
     bars = [(name, lay.px(a), lay.px(b)) for name, a, b in links]
     cranks = [c for c in lay.ev.model.scene.connections if isinstance(c, CrankSlider)]
     for c, pin in zip(cranks, lay.pins, strict=True):
@@ -292,6 +300,13 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
     for name, sh in lay.shapes.items():
         if sh.kind == "rod" and sh.ends and math.dist(*sh.ends) < 1.0:  # a hinge
             cv.add("body", name, circle(sh.centre, 4.0, 'fill="white" stroke-width="1.2"'))
+        elif sh.kind == "rod" and sh.ends and name in slotted:  # a slotted lever
+            u = unit(*sh.ends)
+            v = (-u[1] * 3.5, u[0] * 3.5)
+            a, b = sh.ends
+            ring = [add(a, v), add(b, v), add(b, v, -1), add(a, v, -1)]
+            cv.add("body", name, polygon(ring, 'fill="none" stroke-width="1.6"'),
+                   [(ring[0], ring[1]), (ring[2], ring[3])])  # fmt: skip
         elif sh.kind == "rod" and sh.ends:
             cv.add("body", name, line(*sh.ends, 4.0), [sh.ends])
         elif sh.kind == "arm":
@@ -300,7 +315,7 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
         elif sh.kind == "thread" and sh.ends:
             cv.add("body", name, line(*sh.ends, 3.0, color="#555"), [sh.ends])
     for name, sh in lay.shapes.items():
-        text = names[name]
+        text = pretty(names[name]) if POINT.match(names[name]) else names[name]
         if sh.kind == "circle":
             inside = sh.radius >= 20 and (not sh.inner or sh.radius - sh.inner > 14)
             if inside:
@@ -349,12 +364,12 @@ def _bearings(cv: Canvas, lay: Layout, model: Model) -> None:
     """Draw each fixed axle as a bearing outside the largest wheel on it, linked to its centre."""
     still = _still(lay)
     centres: dict[tuple[float, float], list[str]] = {}
-    for c in model.scene.connections:
-        if isinstance(c, Fixed) and c.body not in still:
-            p = lay.shapes[c.body].centre
-            centres.setdefault((round(p[0], 3), round(p[1], 3)), []).append(c.body)
+    for conn in model.scene.connections:
+        if isinstance(conn, Fixed) and conn.body not in still:
+            p = lay.shapes[conn.body].centre
+            centres.setdefault((round(p[0], 3), round(p[1], 3)), []).append(conn.body)
     for bodies in centres.values():
-        c = lay.shapes[bodies[0]].centre
+        c: Pt = lay.shapes[bodies[0]].centre
         r = max((lay.shapes[b].radius for b in bodies if lay.shapes[b].kind == "circle"),
                 default=0.0)  # fmt: skip
         ridges = [s.ridge for s in lay.surfaces if s.ridge is not None
@@ -447,7 +462,7 @@ def _coordinates(cv: Canvas, lay: Layout, model: Model, marks: _Marks) -> None:
         if src is None:
             marks.unplaced.append(coord)
             continue
-        sh = lay.shapes[src.body]
+        sh = lay.shapes[src.body]  # type: ignore[union-attr]
         if isinstance(src, (Slides, Rolls)):
             e = ev.unit(src.angle)
             u = (e[0], -e[1])
@@ -464,7 +479,7 @@ def _coordinates(cv: Canvas, lay: Layout, model: Model, marks: _Marks) -> None:
             cv.add("coordinate", coord, arrow(p0, p1, 1.2), [(p0, p1)])
             marks.put(1, _Label(p1, pretty(coord), coord, dist=4, prefer=u))
         else:
-            r = (sh.radius if sh.kind == "circle" else 14.0) + 20
+            r = max(sh.radius if sh.kind == "circle" else 0.0, 12.0) + 22
             mid = _free_arc(cv, sh.centre, r, lay.shapes)
             a0, a1 = mid + 0.6, mid - 0.6  # counter-clockwise as seen: SVG angle decreasing
             cv.add("coordinate", coord, arc(sh.centre, r, a0, a1, 1.1, tip=True),
@@ -527,7 +542,12 @@ def _givens(cv: Canvas, lay: Layout, model: Model, values: Mapping[str, float],
     for pname in geometric_parameters(scene):
         if pname in done:
             continue
-        if _radius(cv, lay, rims, pname, marks, drawn_r) or _length(cv, lay, model, pname, marks):
+        # an exact radius or length first ("OA" is the crank, not the hub of radius OA/8)
+        if any(
+            _radius(cv, lay, rims, pname, marks, drawn_r, exact)
+            or _length(cv, lay, model, pname, marks, exact)
+            for exact in (True, False)
+        ):
             continue
         if _angle(cv, lay, model, pname, marks) or _position(cv, lay, model, pname, marks):
             continue
@@ -536,7 +556,7 @@ def _givens(cv: Canvas, lay: Layout, model: Model, values: Mapping[str, float],
 
 
 def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: str,
-            marks: _Marks, drawn: dict[str, list[float]]) -> bool:  # fmt: skip
+            marks: _Marks, drawn: dict[str, list[float]], exact: bool) -> bool:  # fmt: skip
     """Draw a radius line of the wheel whose rim is ``pname`` (exactly, or in an expression)."""
     rims = [
         (b, r)
@@ -545,7 +565,8 @@ def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: 
         and lay.ev.val(r) * lay.scale <= lay.shapes[b].radius + 1e-6
     ]  # a rim, not a rod's tip
     hits = [(b, r) for b, r in rims if _same(r, pname)]
-    hits = hits or [(b, r) for b, r in rims if _uses(r, pname)]
+    if not exact:
+        hits = hits or [(b, r) for b, r in rims if _uses(r, pname)]
     if not hits:
         return False
     body, expr = hits[0]
@@ -568,14 +589,14 @@ def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: 
     return True
 
 
-def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) -> bool:
+def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks, exact: bool) -> bool:
     """Draw a dimension along the rod, crank or arm whose length is ``pname``."""
     ev, w = lay.ev, lay.world
     spans: list[tuple[Pt, Pt, object]] = []
-    for b in model.scene.bodies:
-        sh = lay.shapes[b.name]
-        if b.length is not None and sh.ends and _uses(b.length, pname):
-            spans.append((*sh.ends, b.length))
+    for body in model.scene.bodies:
+        sh = lay.shapes[body.name]
+        if body.length is not None and sh.ends and _uses(body.length, pname):
+            spans.append((*sh.ends, body.length))
     for c in model.scene.connections:
         if isinstance(c, CrankSlider):
             crank = lay.shapes[c.crank].centre
@@ -591,9 +612,9 @@ def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) ->
     for f in model.scene.forces:
         r = getattr(f, "radius", None)
         if r is not None and _uses(r, pname) and not isinstance(f, BrakeShoe):
-            at = lay.px(_point(ev, w, f.body, f.radius, getattr(f, "at", 0)))
+            at = lay.px(_point(ev, w, f.body, r, getattr(f, "at", 0)))
             spans.append((lay.shapes[f.body].centre, at, r))
-    spans = [s for s in spans if math.dist(s[0], s[1]) > 6]
+    spans = [s for s in spans if math.dist(s[0], s[1]) > 6 and (not exact or _same(s[2], pname))]
     if not spans:  # a distance the drawing shows: a link's length, between two centres
         want = ev.val(pname) * lay.scale
         centres = [sh.centre for sh in lay.shapes.values()]
@@ -605,18 +626,20 @@ def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) ->
         spans += _link_spans(lay, model, want, pname)
     if not spans:
         return False
-    exact = [s for s in spans if _same(s[2], pname)]
-    a, b, expr = (exact or spans)[0]
+    same = [s for s in spans if _same(s[2], pname)]
+    a, b, expr = (same or spans)[0]
     u = unit(a, b)
     v = (u[1], -u[0])
     if v[1] > 0 or (abs(v[1]) < 1e-9 and v[0] < 0):
         v = (-v[0], -v[1])
     off = 12.0
     pa, pb = add(a, v, off), add(b, v, off)
-    body = (line(add(a, v, 3), add(a, v, off + 4), 0.6) + line(add(b, v, 3), add(b, v, off + 4), 0.6)
+    svg = (line(add(a, v, 3), add(a, v, off + 4), 0.6) + line(add(b, v, 3), add(b, v, off + 4), 0.6)
             + line(add(pa, u, 6), add(pb, u, -6), 0.8) + head(pa, (-u[0], -u[1]), 6.0)
             + head(pb, u, 6.0))  # fmt: skip
-    cv.add("dimension", pname, body, [(pa, pb)])
+    cv.add("dimension", pname, svg, [(pa, pb)])
+    if pname in lay.shapes:
+        return True  # the rod's own label ("AB") names its length
     text = pretty(pname) if _same(expr, pname) else pretty(str(expr).replace(" ", ""))
     marks.put(4, _Label(((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2), text, pname, dist=4,
                         prefer=v))  # fmt: skip
@@ -696,7 +719,7 @@ def _angle(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) -> 
     if not cases:
         return False
     at, expr = cases[0]
-    full = value(expr, sym, "figure")
+    full = value(expr, sym, "figure")  # type: ignore[arg-type]
     a = ev(full)  # radians, counter-clockwise
     p = sym[pname]
     k = sp.diff(full, p)
@@ -723,12 +746,16 @@ def _angle(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) -> 
 def _points(cv: Canvas, lay: Layout, model: Model, text: str, marks: _Marks) -> None:
     """Label the points the text names at the place the scene gives them."""
     scene, shapes = model.scene, lay.shapes
-    fixed = []
+    fixed: list[tuple[str, Pt]] = []
+    named = [shapes[n].centre for n in shapes if re.fullmatch(r"O\d*", n)]
     for c in scene.connections:
         if isinstance(c, Fixed):
             p = shapes[c.body].centre
             if all(math.dist(p, f) > 1.0 for _, f in fixed):
                 fixed.append((c.body, p))
+    # "O" is a fixed centre no body "O1", "O2" stands at (those name their own)
+    fixed = [f for f in fixed if f[0] == "O"
+             or all(math.dist(f[1], p) > 1.0 for p in named)] or fixed  # fmt: skip
     cranks = [c for c in scene.connections if isinstance(c, CrankSlider)]
     letters = [x for x in named_points(text) if x not in shapes]  # a body's label names it
     placed: dict[str, Pt] = {x: shapes[x].centre for x in named_points(text) if x in shapes}

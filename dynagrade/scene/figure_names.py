@@ -110,6 +110,7 @@ def carriers(scene: Scene) -> dict[str, list[str]]:
     """Return, per body, the bodies riding on it (on its face, on its axle, pinned to it)."""
     out: dict[str, list[str]] = {}
     for c in scene.connections:
-        if (isinstance(c, (Slides, Rolls)) and c.carrier is not None) or isinstance(c, Carried):
-            out.setdefault(c.carrier, []).append(c.body)
+        carrier = c.carrier if isinstance(c, (Slides, Rolls, Carried)) else None
+        if carrier is not None:
+            out.setdefault(carrier, []).append(c.body)  # type: ignore[union-attr]
     return out

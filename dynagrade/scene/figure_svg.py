@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from xml.sax.saxutils import escape
@@ -49,6 +50,8 @@ def unit(p: Pt, q: Pt) -> Pt:
 
 def pretty(name: str) -> str:
     """Return a parameter or symbol as printed: ``alpha`` as α, ``R2`` as R₂, ``m*g`` as m·g."""
+    if re.fullmatch(r"(?:[ABCDEKO]\d*){2,}", name):  # a segment named by its points: O₁D
+        return name.translate(SUB)
     base = name.rstrip("0123456789")
     digits = name[len(base) :]
     if base.endswith("_"):
