@@ -91,3 +91,29 @@ def load(path: Path, record: type[R]) -> R:
         raise ValueError(describe(path, exc, marks)) from exc
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from exc
+
+
+def load_rows(path: Path, record: type[R]) -> dict[str, R]:
+    """Read the ``rows`` of a task's ``table.yaml`` into records by variant id; an error names
+    the file, the line and the key of the row."""
+    try:
+        data, marks = read(path)
+    except (OSError, yaml.YAMLError) as exc:
+        raise ValueError(f"{path}: cannot read the table: {exc}") from exc
+    if not isinstance(data, dict) or not isinstance(data.get("rows"), list):
+        raise ValueError(f"{path}:1: rows: missing (expected a list of rows)")
+    out: dict[str, R] = {}
+    for k, raw in enumerate(data["rows"]):
+        try:
+            row = record.model_validate(raw)
+        except ValidationError as exc:
+            shifted = ValidationError.from_exception_data(
+                exc.title,
+                [{"type": e["type"], "loc": ("rows", k, *e["loc"]), "input": e.get("input"),
+                  "ctx": e.get("ctx", {})} if "ctx" in e else
+                 {"type": e["type"], "loc": ("rows", k, *e["loc"]), "input": e.get("input")}
+                 for e in exc.errors()],
+            )  # fmt: skip
+            raise ValueError(describe(path, shifted, marks)) from exc
+        out[str(row.variant)] = row  # type: ignore[attr-defined]
+    return out

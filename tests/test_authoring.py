@@ -212,3 +212,15 @@ def test_82_rolling_friction_on_a_body_that_does_not_roll(tmp_path: Path) -> Non
     out.write_text(text, encoding="utf-8")
     failed = {c.name for c in check_file(out) if not c.ok}
     assert "rolling friction as stated" in failed
+
+
+def test_table_errors_name_line_and_key(tmp_path: Path) -> None:
+    from dynagrade.tasks.t83 import table
+
+    text = (SCREW / "table.yaml").read_text(encoding="utf-8")
+    (tmp_path / "table.yaml").write_text(
+        text.replace("vertical: false", "vertical: maybe"), "utf-8"
+    )
+    line = next(k for k, t in enumerate(text.splitlines(), 1) if "vertical: false" in t)
+    with pytest.raises(ValueError, match=rf"table\.yaml:{line}: rows\.0\.vertical: Input should"):
+        table(tmp_path)

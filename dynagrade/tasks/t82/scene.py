@@ -15,7 +15,6 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Literal
 
-import yaml
 from pydantic import Field
 
 from dynagrade.constants import MASS_UNIT_KG
@@ -100,9 +99,9 @@ class Variant(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 1 by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    rows = [Row.model_validate(r) for r in data["rows"]]
-    return {str(r.variant): r for r in rows}
+    from dynagrade.yamlfile import load_rows
+
+    return load_rows(directory / "table.yaml", Row)
 
 
 def row_values(row: Row) -> dict[str, float]:

@@ -18,7 +18,6 @@ from pathlib import Path
 from typing import Any, Literal
 
 import sympy as sp
-import yaml
 from pydantic import Field
 
 from dynagrade.constants import g as G_SI
@@ -125,8 +124,9 @@ class Variant(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 2 (and the worked example's row) by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    from dynagrade.yamlfile import load_rows
+
+    return load_rows(directory / "table.yaml", Row)
 
 
 def givens(row: Row) -> list[str]:

@@ -11,8 +11,6 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-import yaml
-
 from dynagrade.expr import parse
 from dynagrade.models import (
     Answer,
@@ -65,8 +63,9 @@ class Row(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 4 by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    from dynagrade.yamlfile import load_rows
+
+    return load_rows(directory / "table.yaml", Row)
 
 
 def values(
