@@ -212,7 +212,7 @@ class Task85(EngineTask):
         variant, _ = _model(scene)
         row = table(scene.parent)[variant.variant]
         units = {"l": "m", "r4": "m", "m1": "kg", "m2": "kg", "m345": "kg", "m6": "kg", "c": "N/cm",
-                 "y0": "cm", "ydot0": "cm/s"}  # fmt: skip
+                 "y0": coordinate(variant)[1].unit, "ydot0": f"{coordinate(variant)[1].unit}/s"}  # fmt: skip
         labels = {"m345": "m3/m4/m5", "ix": "i_x", "ix_prime": "i'_x", "ydot0": "ẏ0"}
         data = [DataRow(symbol=labels.get(n, n), text=f"{getattr(row, n)} {units.get(n, '')}".strip())
                 for n in ("l", "ix", "ix_prime", "r4", "m1", "m2", "m345", "m6", "c", "y0", "ydot0")
