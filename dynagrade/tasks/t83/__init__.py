@@ -2,9 +2,11 @@
 
 A variant file reconstructs the mechanism (the figures are lost) in a definite configuration,
 drawn at q = 0; the table row gives the numbers (lengths in cm, Q and P in N, M in N·m, c in
-N/cm, h in cm) and what to determine: P, M, Q, c or h.  The answer solves δA = 0 at q = 0
-(:func:`dynagrade.scene.statics.solve_equilibrium`); the second method is the work of the active
-forces over q = ±ε from the positions alone (:func:`~dynagrade.scene.statics.finite_difference_work`).
+N/cm, h in cm) and what to determine: P, M, Q, c or h (in an author's own row any parameter,
+with ``determine_unit``; other givens as ``quantities`` with units).  The answer solves δA = 0
+at q = 0 (:func:`dynagrade.scene.statics.solve_equilibrium`); the second method is the work of
+the active forces over q = ±ε from the positions alone
+(:func:`~dynagrade.scene.statics.finite_difference_work`).
 
 Sign conventions: P, M, Q act in the sense the scene draws them and the answer is their
 magnitude (it must come out positive); h is the magnitude of the spring's deflection, as the

@@ -3,7 +3,9 @@
 The scene is drawn at rest (static elongation of its springs); its coordinate ``y`` is the
 DOWNWARD deflection of load 1 in m.  The table gives c in N/cm, y0 in cm and ẏ0 in cm/s (the
 header's m/s is not what the worked example uses: see ``ydot0_unit_decision`` in table.yaml).
-Answers: k (1/s), T (s), the amplitude a (cm) and y(t) in cm with t in s.
+Answers: k (1/s), T (s), the amplitude a (cm) and y(t) in cm with t in s.  A variant file of
+an author's own may name its coordinate anything and declare its unit (``coordinate: {unit:
+rad, meaning: ...}``): the row's y0, ẏ0, the amplitude and the law ``<name>_t`` are then in it.
 """
 
 from __future__ import annotations
