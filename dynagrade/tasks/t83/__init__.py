@@ -2,9 +2,11 @@
 
 A variant file reconstructs the mechanism (the figures are lost) in a definite configuration,
 drawn at q = 0; the table row gives the numbers (lengths in cm, Q and P in N, M in N·m, c in
-N/cm, h in cm) and what to determine: P, M, Q, c or h.  The answer solves δA = 0 at q = 0
-(:func:`dynagrade.scene.statics.solve_equilibrium`); the second method is the work of the active
-forces over q = ±ε from the positions alone (:func:`~dynagrade.scene.statics.finite_difference_work`).
+N/cm, h in cm) and what to determine: P, M, Q, c or h (in an author's own row any parameter,
+with ``determine_unit``; other givens as ``quantities`` with units).  The answer solves δA = 0
+at q = 0 (:func:`dynagrade.scene.statics.solve_equilibrium`); the second method is the work of
+the active forces over q = ±ε from the positions alone
+(:func:`~dynagrade.scene.statics.finite_difference_work`).
 
 Sign conventions: P, M, Q act in the sense the scene draws them and the answer is their
 magnitude (it must come out positive); h is the magnitude of the spring's deflection, as the
@@ -18,7 +20,6 @@ from pathlib import Path
 from typing import Any, Literal
 
 import sympy as sp
-import yaml
 from pydantic import Field
 
 from dynagrade.constants import g as G_SI
@@ -127,8 +128,9 @@ class Variant(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 2 (and the worked example's row) by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    from dynagrade.yamlfile import load_rows
+
+    return load_rows(directory / "table.yaml", Row)
 
 
 def givens(row: Row) -> list[str]:

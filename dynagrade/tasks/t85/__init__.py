@@ -3,15 +3,15 @@
 The scene is drawn at rest (static elongation of its springs); its coordinate ``y`` is the
 DOWNWARD deflection of load 1 in m.  The table gives c in N/cm, y0 in cm and ẏ0 in cm/s (the
 header's m/s is not what the worked example uses: see ``ydot0_unit_decision`` in table.yaml).
-Answers: k (1/s), T (s), the amplitude a (cm) and y(t) in cm with t in s.
+Answers: k (1/s), T (s), the amplitude a (cm) and y(t) in cm with t in s.  A variant file of
+an author's own may name its coordinate anything and declare its unit (``coordinate: {unit:
+rad, meaning: ...}``): the row's y0, ẏ0, the amplitude and the law ``<name>_t`` are then in it.
 """
 
 from __future__ import annotations
 
 import functools
 from pathlib import Path
-
-import yaml
 
 from dynagrade.expr import parse
 from dynagrade.models import (
@@ -67,8 +67,9 @@ class Row(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 4 by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    from dynagrade.yamlfile import load_rows
+
+    return load_rows(directory / "table.yaml", Row)
 
 
 def values(
@@ -215,7 +216,7 @@ class Task85(EngineTask):
         variant, _ = _model(scene)
         row = table(scene.parent)[variant.variant]
         units = {"l": "m", "r4": "m", "m1": "kg", "m2": "kg", "m345": "kg", "m6": "kg", "c": "N/cm",
-                 "y0": "cm", "ydot0": "cm/s"}  # fmt: skip
+                 "y0": coordinate(variant)[1].unit, "ydot0": f"{coordinate(variant)[1].unit}/s"}  # fmt: skip
         labels = {"m345": "m3/m4/m5", "ix": "i_x", "ix_prime": "i'_x", "ydot0": "ẏ0"}
         data = [DataRow(symbol=labels.get(n, n), text=f"{getattr(row, n)} {units.get(n, '')}".strip())
                 for n in ("l", "ix", "ix_prime", "r4", "m1", "m2", "m345", "m6", "c", "y0", "ydot0")
