@@ -42,13 +42,13 @@ from dynagrade.scene.connections import (
 )
 from dynagrade.scene.expressions import angle, value
 from dynagrade.scene.figure_names import called, carriers, force_letter
+from dynagrade.scene.figure_svg import GREEK
 from dynagrade.scene.forces import BrakeShoe, Couple, Push, Spring
 from dynagrade.scene.model import Model
 
 W, H = 560, 400
 ML, MR, MT, MB = 44, 44, 36, 32  # margins (px); each note adds a line at the bottom
 BOX = (26.0, 16.0)  # a load's box (px)
-GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "phi": "φ", "theta": "θ"}
 Pt = tuple[float, float]
 
 

@@ -32,7 +32,7 @@ from dynagrade.scene.connections import (
     Slides,
     Thread,
 )
-from dynagrade.scene.expressions import value
+from dynagrade.scene.expressions import angle, value
 from dynagrade.scene.figure import BOX, H, Layout, Pt, Shape, W, _point, layout, outline
 from dynagrade.scene.figure_names import (
     POINT,
@@ -56,6 +56,7 @@ from dynagrade.scene.figure_svg import (
     n2,
     polygon,
     pretty,
+    pretty_expr,
     seg_dist,
     unit,
     zigzag,
@@ -539,24 +540,42 @@ def _givens(cv: Canvas, lay: Layout, model: Model, values: Mapping[str, float],
             rims.append((c.body, c.radius))
     rims += [(f.body, f.radius) for f in scene.forces if isinstance(f, BrakeShoe)]
     drawn_r: dict[str, list[float]] = {}
+    drawn_len: dict[str, list[float]] = {}
     for pname in geometric_parameters(scene):
         if pname in done:
             continue
         # an exact radius or length first ("OA" is the crank, not the hub of radius OA/8)
-        if any(
-            _radius(cv, lay, rims, pname, marks, drawn_r, exact)
-            or _length(cv, lay, model, pname, marks, exact)
-            for exact in (True, False)
+        exact = _radius(cv, lay, rims, pname, marks, drawn_r, True, drawn_len) or _length(
+            cv, lay, model, pname, marks, True
+        )
+        if exact or _angle(cv, lay, model, pname, marks):
+            continue
+        if (
+            _radius(cv, lay, rims, pname, marks, drawn_r, False, drawn_len)
+            or _length(cv, lay, model, pname, marks, False)
+            or _position(cv, lay, model, pname, marks)
         ):
             continue
-        if _angle(cv, lay, model, pname, marks) or _position(cv, lay, model, pname, marks):
-            continue
         marks.unplaced.append(pname)
+    # Every other rim of a wheel (a step 2r beside r) gets its radius too, named by its value.
+    seen: dict[str, list[float]] = {}
+    for body, expr in rims[len([b for b in scene.bodies if b.radius is not None]) :]:
+        sh = lay.shapes[body]
+        rr = lay.ev.val(expr) * lay.scale
+        if sh.kind != "circle" or rr < 8 or rr > sh.radius + 1e-6:
+            continue
+        known = drawn_len.get(body, []) + seen.get(body, [])
+        # only an expression a student reads as printed (2*r, R2 + R3); never a helper name
+        if "_" not in str(expr) and all(abs(rr - k) > 0.5 for k in known):
+            seen.setdefault(body, []).append(rr)
+            name = str(expr).replace(" ", "")
+            _radius(cv, lay, [(body, expr)], name, marks, drawn_r, True, drawn_len)
     del values, ev
 
 
 def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: str,
-            marks: _Marks, drawn: dict[str, list[float]], exact: bool) -> bool:  # fmt: skip
+            marks: _Marks, drawn: dict[str, list[float]], exact: bool,
+            lengths: dict[str, list[float]]) -> bool:  # fmt: skip
     """Draw a radius line of the wheel whose rim is ``pname`` (exactly, or in an expression)."""
     rims = [
         (b, r)
@@ -564,7 +583,7 @@ def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: 
         if lay.shapes[b].kind == "circle"
         and lay.ev.val(r) * lay.scale <= lay.shapes[b].radius + 1e-6
     ]  # a rim, not a rod's tip
-    hits = [(b, r) for b, r in rims if _same(r, pname)]
+    hits = [(b, r) for b, r in rims if _same(r, pname) or str(r).replace(" ", "") == pname]
     if not exact:
         hits = hits or [(b, r) for b, r in rims if _uses(r, pname)]
     if not hits:
@@ -579,11 +598,15 @@ def _radius(cv: Canvas, lay: Layout, rims: Sequence[tuple[str, object]], pname: 
             (0.0, -1.0), (0.0, 1.0)]  # fmt: skip
     dirs = [d for d in dirs if all(abs(math.atan2(d[1], d[0]) - a) > 0.3 for a in used)] or dirs
     d = max(dirs, key=lambda d: min(_room(cv, add(sh.centre, d, rr * k), {}) for k in (0.4, 0.8)))
-    used.append(math.atan2(d[1], d[0]))
     tip = add(sh.centre, d, rr)
+    plain = re.fullmatch(r"[A-Za-z]\w*", pname) and _same(expr, pname)
+    text = pretty(pname) if plain else pretty_expr(expr)
+    if text is None:
+        return False
+    used.append(math.atan2(d[1], d[0]))
+    lengths.setdefault(body, []).append(rr)
     cv.add("dimension", pname, line(sh.centre, add(tip, d, -6), 0.8) + head(tip, d, 7.0),
            [(sh.centre, tip)])  # fmt: skip
-    text = pretty(pname) if _same(expr, pname) else pretty(str(expr).replace(" ", ""))
     mid = add(sh.centre, d, 0.6 * rr)
     marks.put(4, _Label(mid, text, pname, dist=5, prefer=(-d[1], d[0])))
     return True
@@ -627,7 +650,10 @@ def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks, ex
     if not spans:
         return False
     same = [s for s in spans if _same(s[2], pname)]
-    a, b, expr = (same or spans)[0]
+    spans = same or [s for s in spans if pretty_expr(s[2]) is not None]
+    if not spans:
+        return False
+    a, b, expr = spans[0]
     u = unit(a, b)
     v = (u[1], -u[0])
     if v[1] > 0 or (abs(v[1]) < 1e-9 and v[0] < 0):
@@ -640,7 +666,7 @@ def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks, ex
     cv.add("dimension", pname, svg, [(pa, pb)])
     if pname in lay.shapes:
         return True  # the rod's own label ("AB") names its length
-    text = pretty(pname) if _same(expr, pname) else pretty(str(expr).replace(" ", ""))
+    text = pretty(pname) if _same(expr, pname) else pretty_expr(expr) or pname
     marks.put(4, _Label(((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2), text, pname, dist=4,
                         prefer=v))  # fmt: skip
     return True
@@ -656,7 +682,7 @@ def _position(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) 
             if expr is None or body is None or not _uses(expr, pname):
                 continue
             size = lay.ev.val(expr) * lay.scale
-            if abs(size) < 8:
+            if abs(size) < 8 or pretty_expr(expr) is None:
                 continue
             end = lay.shapes[body].centre
             o = lay.px((0.0, 0.0))
@@ -673,7 +699,7 @@ def _position(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) 
                         + line(add(pa, u, 6), add(pb, u, -6), 0.8) + head(pa, (-u[0], -u[1]), 6.0)
                         + head(pb, u, 6.0))  # fmt: skip
             cv.add("dimension", pname, body_svg, [(pa, pb)])
-            text = pretty(str(expr).replace(" ", "").lstrip("-"))
+            text = (pretty_expr(expr) or pname).lstrip("-")
             marks.put(4, _Label(((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2), text, pname, dist=4,
                                 prefer=v))  # fmt: skip
             return True
@@ -694,8 +720,10 @@ def _link_spans(lay: Layout, model: Model, want: float, pname: str) -> list[tupl
 
 
 def _angle(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) -> bool:
-    """Draw an angle given as an arc from its reference direction at the point it turns."""
-    ev, _w, sym = lay.ev, lay.world, model.symbols
+    """Draw an angle given as an arc from its reference direction at the point it turns: a
+    direction ``a0 ± α`` (degrees) is marked from the ray a0, a point at (l cos α, l sin α)
+    from the level through the origin."""
+    ev, sym = lay.ev, model.symbols
     cases: list[tuple[Pt, object]] = []
     for c in model.scene.connections:
         if isinstance(c, CrankSlider) and _uses(c.pin_angle, pname):
@@ -714,22 +742,27 @@ def _angle(cv: Canvas, lay: Layout, model: Model, pname: str, marks: _Marks) -> 
         for key in ("angle", "at"):
             val = getattr(f, key, None)
             if val is not None and _uses(val, pname):
-                p = lay.shapes[f.body].centre
-                cases.append((p, val))
-    if not cases:
+                cases.append((lay.shapes[f.body].centre, val))
+    found: list[tuple[Pt, float, float]] = []  # where, reference and direction (rad, ccw)
+    for at, expr in cases[:1]:
+        full = angle(expr, sym, "figure")  # type: ignore[arg-type]
+        k = sp.diff(full, sym[pname])
+        found.append((at, ev(full - k * sym[pname]), ev(full)))
+    for c in model.scene.connections if not found else ():
+        x, y = getattr(c, "x", None), getattr(c, "y", None)
+        if x is not None and y is not None and (_uses(x, pname) or _uses(y, pname)):
+            px_, py_ = ev(value(x, sym, "figure")), ev(value(y, sym, "figure"))
+            if math.hypot(px_, py_) > 1e-9:
+                found.append((lay.px((0.0, 0.0)), 0.0, math.atan2(py_, px_)))
+                break
+    if not found:
         return False
-    at, expr = cases[0]
-    full = value(expr, sym, "figure")  # type: ignore[arg-type]
-    a = ev(full)  # radians, counter-clockwise
-    p = sym[pname]
-    k = sp.diff(full, p)
-    base = ev(full - k * p)
-    given = ev(p)
-    ref = base if abs(float(ev(k))) > 0 else a - given
-    # SVG angles are clockwise: negate.
-    s0, s1 = -ref, -a
+    at, ref, a = found[0]
+    s0, s1 = -ref, -a  # SVG angles are clockwise
     lo, hi = min(s0, s1), max(s0, s1)
-    r = 26.0
+    hub = max((sh.radius for sh in lay.shapes.values()
+               if sh.kind == "circle" and math.dist(sh.centre, at) < 1.0), default=0.0)  # fmt: skip
+    r = 26.0 if hub == 0.0 or hub > 60 else hub + 14.0
     ray = add(at, (math.cos(s0), math.sin(s0)), r + 16)
     body = line(at, ray, 0.7, "3 3") + arc(at, r, lo, hi, 1.0)
     body += line(at, add(at, (math.cos(s1), math.sin(s1)), r + 6), 0.7)

@@ -60,6 +60,17 @@ def pretty(name: str) -> str:
     return (base + digits.translate(SUB)).replace("**", "^").replace("*", "·")
 
 
+def pretty_expr(expr: object) -> str | None:
+    """Return an expression as printed (``2*R3 + R2`` as 2R₃+R₂), or None when it is not one a
+    student reads off a drawing (a function of an angle, a helper name with ``_``)."""
+    text = str(expr).replace(" ", "")
+    if "_" in text or re.search(r"\b(?:sin|cos|tan|sqrt|atan|pi)\b", text):
+        return None
+    out = re.sub(r"(\d)\*(?=[A-Za-z(])", r"\1", text)  # 2*r as 2r
+    out = re.sub(r"[A-Za-z]\w*", lambda m: pretty(m.group(0)), out)
+    return out.replace("**", "^").replace("*", "·")
+
+
 def text_width(text: str, size: float) -> float:
     """Return the contract's estimate of a text's width (every character counts as one)."""
     return 0.6 * size * len(text)
