@@ -11,7 +11,8 @@ import pytest
 import yaml
 
 from dynagrade.scene.figure import BOX, H, W, _add, draw, layout, outline
-from dynagrade.scene.figure_svg import seg_dist
+from dynagrade.scene.figure_names import force_letter, named_points
+from dynagrade.scene.figure_svg import pretty_expr, seg_dist
 from dynagrade.scene.model import Model, Scene
 from dynagrade.tasks.t82 import solver
 from dynagrade.tasks.t82.scene import table
@@ -255,3 +256,35 @@ def test_force_arrows_are_in_the_bounds() -> None:
         assert q[1] - 6 > 8  # the label above the tip too
     for c, r, _, _, _ in lay.couples:
         assert r < c[0] < W - r and r < c[1] < H - r
+
+
+@pytest.mark.parametrize(
+    ("text", "points"),
+    [
+        ("A planetary gear: sun 2 turns about the fixed axle O.", ["O"]),
+        ("The lever OA turns about O; the link AB joins A to the slider B.", ["O", "A", "B"]),
+        ("The rocker O1D turns about O1. A block slides in it.", ["O1", "D"]),
+        ("Load 1 hangs on block 2 of radius R2; the couple M and the force P act.", []),
+        ("The link BC ties B to the axle C3 of roller 3.", ["B", "C", "C3"]),
+    ],
+)
+def test_named_points(text: str, points: list[str]) -> None:
+    assert named_points(text) == points
+
+
+@pytest.mark.parametrize(
+    ("magnitude", "name", "printed"),
+    [("m4*g", "G4", "G₄"), ("g*m1", "G1", "G₁"), ("m*g", "G", "G"), ("P", "P", "P"),
+     ("M2", "M2", "M₂"), ("-Q", "Q", "Q")],  # fmt: skip
+)
+def test_force_letters_are_the_sheets(magnitude: str, name: str, printed: str) -> None:
+    assert force_letter(magnitude) == (name, printed)
+
+
+@pytest.mark.parametrize(
+    ("expr", "printed"),
+    [("2*r", "2r"), ("R2 + 2*R3", "R₂+2R₃"), ("O1D", "O₁D"), ("alpha", "α"),
+     ("R_over_r*r", None), ("OA*cos(phi*pi/180)", None)],  # fmt: skip
+)
+def test_expressions_are_printed_as_a_textbook_does(expr: str, printed: str | None) -> None:
+    assert pretty_expr(expr) == printed

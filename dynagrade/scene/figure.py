@@ -13,12 +13,16 @@ configuration).  SVG: px = origin + scale * (x, -y), one uniform scale that fits
     //  α    ●──► e            slides (a load): the plane through the bottom of its box;
    ///......                   an inclined line: an arc from the horizontal, α or 30°
 
-Loads are boxes (on their slide line; level when hanging), wheels circles (a step pulley
-also shows its smallest rim radius), fixed axes a small hatched triangle, rods thick lines (a crank
-slider's rod from the pin A to the slider B; a rod welded to a cage runs along its offset from
-the cage's centre).  Forces are arrows, couples curved arrows, springs zigzags (a fixed end on a
-small hatched wall, opposite to the spring's direction), brake shoes small blocks on the rim
-with the pressing force; friction is not drawn.  Arrows count in the fit: never clipped.  Numbers are written with two decimals: the output is deterministic.
+Loads are boxes (on their slide line; level when hanging), wheels circles out to their largest
+rim (a step pulley also shows its smallest), rods thick lines (a crank slider's rod from the pin
+A to the slider B; a rod welded to a cage runs along its offset from the cage's centre).  A
+point body is drawn as what it is: a cage as its arms to what it carries, "rod 6" as a bar
+across its spring points, "heavy thread 3" as a piece of thread on its line, and a body others
+ride on (a plate, a cart, a prism) as one outline: the convex hull of their faces dropped onto
+its own ground (a cart gets wheels).  A thread end at a body's centre ends on its outline (a
+box's edge, a movable block's hook on the rim).  Two fixed faces meeting near their ends are
+joined into a wedge.  Arrows count in the fit: never clipped.  The SVG itself (roles, labels,
+bearings, coordinates, givens) is written by :mod:`dynagrade.scene.figure_draw`.
 """
 
 from __future__ import annotations

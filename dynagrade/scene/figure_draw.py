@@ -219,7 +219,8 @@ def _surfaces(cv: Canvas, lay: Layout, marks: _Marks) -> None:
             t0 = min(0.0, min(ts) - 14)
             t1 = max(math.dist(*ends), max(ts) + 14)
             ends = (add(ends[0], u, t0), add(ends[0], u, t1))
-        cv.add("support", f"ground-{s.body}", hatch(*ends, s.side), [ends])
+        band = (add(ends[0], s.side, 6), add(ends[1], s.side, 6))  # the ticks: kept clear too
+        cv.add("support", f"ground-{s.body}", hatch(*ends, s.side), [ends, band])
     for s in lay.surfaces:
         if s.label:
             _incline(cv, s, marks)
@@ -323,8 +324,9 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
                 marks.put(0, _Label(sh.centre, text, name, dist=max(6.0, 0.42 * sh.radius - 6)))
             else:
                 marks.put(0, _Label(sh.centre, text, name, dist=sh.radius + 3))
-        elif sh.kind == "box":
-            marks.put(0, _Label(sh.centre, text, name, fixed=True, dist=BOX[1] / 2 + 2))
+        elif sh.kind == "box":  # inside a level box; beside a tilted one (it would cross it)
+            level = abs(math.sin(math.radians(sh.tilt))) < 0.2
+            marks.put(0, _Label(sh.centre, text, name, fixed=level, dist=BOX[0] / 2 + 3))
         elif sh.kind == "hull":
             cx = sum(p[0] for p in sh.poly) / len(sh.poly)
             cy = sum(p[1] for p in sh.poly) / len(sh.poly)
@@ -406,7 +408,7 @@ def _threads(cv: Canvas, lay: Layout, model: Model) -> None:
     for p, d in lay.anchors:
         across = (d[1] * 12, -d[0] * 12)
         p0, p1 = add(p, across, -1), add(p, across)
-        cv.add("support", "anchor", hatch(p0, p1, d), [(p0, p1)])
+        cv.add("support", "anchor", hatch(p0, p1, d), [(p0, p1), (add(p0, d, 6), add(p1, d, 6))])
     del model
 
 
@@ -418,7 +420,8 @@ def _springs(cv: Canvas, lay: Layout, marks: _Marks) -> None:
         if wall:
             v = (-u[1], u[0])
             p0, p1 = add(b, v, -12), add(b, v, 12)
-            cv.add("support", f"wall-{name}", hatch(p0, p1, u), [(p0, p1)])
+            cv.add("support", f"wall-{name}", hatch(p0, p1, u),
+                   [(p0, p1), (add(p0, u, 6), add(p1, u, 6))])  # fmt: skip
         mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
         marks.put(2, _Label(mid, pretty(text), text, dist=9, prefer=(-u[1], u[0])))
 
