@@ -274,8 +274,14 @@ def test_named_points(text: str, points: list[str]) -> None:
 
 @pytest.mark.parametrize(
     ("magnitude", "name", "printed"),
-    [("m4*g", "G4", "G₄"), ("g*m1", "G1", "G₁"), ("m*g", "G", "G"), ("P", "P", "P"),
-     ("M2", "M2", "M₂"), ("-Q", "Q", "Q")],  # fmt: skip
+    [
+        ("m4*g", "G4", "G₄"),
+        ("g*m1", "G1", "G₁"),
+        ("m*g", "G", "G"),
+        ("P", "P", "P"),
+        ("M2", "M2", "M₂"),
+        ("-Q", "Q", "Q"),
+    ],
 )
 def test_force_letters_are_the_sheets(magnitude: str, name: str, printed: str) -> None:
     assert force_letter(magnitude) == (name, printed)
@@ -283,8 +289,14 @@ def test_force_letters_are_the_sheets(magnitude: str, name: str, printed: str) -
 
 @pytest.mark.parametrize(
     ("expr", "printed"),
-    [("2*r", "2r"), ("R2 + 2*R3", "R₂+2R₃"), ("O1D", "O₁D"), ("alpha", "α"),
-     ("R_over_r*r", None), ("OA*cos(phi*pi/180)", None)],  # fmt: skip
+    [
+        ("2*r", "2r"),
+        ("R2 + 2*R3", "R₂+2R₃"),
+        ("O1D", "O₁D"),
+        ("alpha", "α"),
+        ("R_over_r*r", None),
+        ("OA*cos(phi*pi/180)", None),
+    ],
 )
 def test_expressions_are_printed_as_a_textbook_does(expr: str, printed: str | None) -> None:
     assert pretty_expr(expr) == printed
