@@ -109,7 +109,8 @@ def roster(students: int) -> Manifest:
         dynagrade="fuzz", seed=1, tasks=(TASK,),
         students=tuple(
             Assignment(id=f"s{i:05d}", name=f"Student {i}", task=TASK, variant=VARIANT,
-                       sheet=f"s{i}.md", answer_template=f"s{i}.yaml")
+                       sheet=f"s{i}.md", answer_template=f"s{i}.yaml",
+                       answers=tuple(fuzz_key().answers))
             for i in range(students)
         ),
         keys={f"{TASK}/{VARIANT}": fuzz_key()},
