@@ -226,3 +226,18 @@ def test_a_scene_that_is_not_its_file_is_always_loaded(cache_dir, monkeypatch):
     real = task.inner.load_file
     monkeypatch.setattr(task.inner, "load_file", lambda p: calls.append(p) or real(p))
     assert task.load("4") == first and len(calls) == 1
+
+
+def test_the_pool_keeps_the_jobs_order_and_agrees_with_one_process(cache_dir):
+    """Two spawned workers (longest first) give in the jobs' order what one process recalls."""
+    from dynagrade.tasks.registry import Job, run_checks
+
+    task = get_task("8.4")
+    jobs = [Job("8.4", v, task.path(v)) for v in ("3", "1", "example", "2")]
+    advanced = []
+    pooled = list(run_checks(jobs, processes=2, advance=lambda: advanced.append(1)))
+    assert [job.label for job, _ in pooled] == ["3", "1", "example", "2"]
+    assert len(advanced) == len(jobs)
+    assert all(not isinstance(r, str) and r and all(c.ok for c in r) for _, r in pooled)
+    recalled = list(run_checks(jobs, processes=1))  # from the cache the workers filled
+    assert recalled == pooled

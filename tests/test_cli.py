@@ -119,6 +119,7 @@ def test_no_cache_neither_reads_nor_writes(tmp_path, monkeypatch):
     assert list((tmp_path / "cache").rglob("*.json"))
 
 
+@pytest.mark.slow  # a whole task cold on two processes; test_cache.py runs the pool on a sample
 def test_check_a_task_on_two_processes_reports_in_table_order(tmp_path, monkeypatch):
     """Two worker processes, results printed in the table's order (the cache is a fresh one)."""
     monkeypatch.setenv("DYNAGRADE_CACHE", str(tmp_path / "cache"))
