@@ -80,7 +80,9 @@ class Task86(EngineTask):
             data.append(DataRow(symbol="", text=f"Viscous resistance R = −{row.b} v "
                                 "(v relative to body 2)"))  # fmt: skip
         q1, q2 = row.coordinates()
-        data.append(DataRow(symbol="", text=f"Generalized coordinates: q1 = {row.q1}, q2 = {row.q2}"))
+        data.append(
+            DataRow(symbol="", text=f"Generalized coordinates: q1 = {row.q1}, q2 = {row.q2}")
+        )
         (a, b), (c, d) = ((_table_letter(x) for x in pair) for pair in row.initial())
         data.append(DataRow(symbol="", text=f"Initial conditions: {row.q1}(0) = {a}, "
                             f"{row.q2}(0) = {b}, {_dot(row.q1)}(0) = {c}, {_dot(row.q2)}(0) = {d}"))  # fmt: skip
