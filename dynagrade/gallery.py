@@ -18,7 +18,7 @@ from dynagrade.manifest import write_atomic
 from dynagrade.sheets import COURSE, environment
 
 if TYPE_CHECKING:
-    from dynagrade.tasks.registry import TaskType
+    from dynagrade.tasks.registry import CachedTask
 
 PAGE = "gallery.html"
 TEMPLATE = "gallery.html.j2"
@@ -46,7 +46,7 @@ class TaskSection:
     entries: tuple[Entry, ...]
 
 
-def _entry(task: TaskType, variant: str) -> Entry:
+def _entry(task: CachedTask, variant: str) -> Entry:
     try:
         data = task.sheet_data(task.load(variant))
     except Exception as exc:  # any failure is shown on the page and in the exit code, not hidden
