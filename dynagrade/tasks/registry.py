@@ -103,8 +103,9 @@ class CachedTask:
 
     The file-based methods (:meth:`key_file`, :meth:`figure_file`, :meth:`sheet_file`,
     :meth:`check_file`) look the cache up from the file's bytes alone and load the scene (unless
-    given) only to build a missing entry.  The :class:`TaskType` methods take a scene from :meth:`load` or
-    :meth:`load_file` (which remember its file); any other attribute is the task module's own.
+    given) only to build a missing entry.  The :class:`TaskType` methods take a scene from
+    :meth:`load` or :meth:`load_file` (which remember its file); any other attribute is the task
+    module's own.
     """
 
     def __init__(self, task_id: str) -> None:
