@@ -91,15 +91,19 @@ class _Marks:
 
 
 def _outline_lines(sh: Shape) -> list[tuple[Pt, Pt]]:
-    if sh.kind == "circle":
-        ps = circle_points(sh.centre, sh.radius)
-        return list(itertools.pairwise(ps))
+    if sh.kind == "circle":  # the rim and the hub circle drawn inside it
+        rims = [sh.radius, sh.inner] if sh.inner else [sh.radius]
+        return [seg for r in rims for seg in _circle_lines(sh.centre, r)]
     if sh.kind in ("box", "hull"):
         ps = outline(sh)
         return list(zip(ps, [*ps[1:], ps[0]], strict=True))
     if sh.kind == "arm":
         return [(sh.centre, p) for p in sh.arms]
     return [sh.ends] if sh.ends else []
+
+
+def _circle_lines(c: Pt, r: float) -> list[tuple[Pt, Pt]]:
+    return list(itertools.pairwise(circle_points(c, r)))
 
 
 def _area(sh: Shape) -> float:
@@ -167,7 +171,8 @@ def render(
     for name, sh in shapes.items():  # axle dots last: a smaller wheel never hides them
         if sh.kind == "circle" and all(math.dist(sh.centre, p) > 1.0 for p in dots):
             dots.append(sh.centre)
-            cv.add("body", name, circle(sh.centre, 2.2, 'fill="black" stroke="none"'))
+            cv.add("body", name, circle(sh.centre, 2.2, 'fill="black" stroke="none"'),
+                   _circle_lines(sh.centre, 2.2))  # fmt: skip
     _coordinates(cv, lay, model, marks)
     _givens(cv, lay, model, values, marks)
     _points(cv, lay, model, text, marks)
@@ -179,7 +184,7 @@ def render(
             if cv.free(box, 0.0) < 1.0:
                 cv.labels.append(box)
                 cv.add("label", lab.name,
-                       f'<text x="{n2(lab.anchor[0])}" y="{n2(box[3] - 0.18 * SIZE)}" '
+                       f'<text x="{n2(lab.anchor[0])}" y="{n2(box[3])}" '
                        f'text-anchor="middle" font-size="{SIZE}" fill="black" stroke="none">'
                        f"{escape(lab.text)}</text>")  # fmt: skip
                 continue
@@ -263,8 +268,12 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
                          f"{n2(sh.centre[1] + sh.radius * math.sin(a))} l "
                          f"{n2(7 * math.cos(a + 0.5))},{n2(7 * math.sin(a + 0.5))}"
                          for a in (2 * math.pi * k / 28 for k in range(28))]  # fmt: skip
+                tips = [(add(sh.centre, (math.cos(a), math.sin(a)), sh.radius),
+                         (7 * math.cos(a + 0.5), 7 * math.sin(a + 0.5)))
+                        for a in (2 * math.pi * k / 28 for k in range(28))]  # fmt: skip
                 cv.add(
-                    "support", f"fixed-{name}", f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>'
+                    "support", f"fixed-{name}", f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>',
+                    [(p, add(p, d)) for p, d in tips],
                 )
         elif sh.kind == "box":
             x, y = sh.centre
@@ -275,10 +284,12 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
                    _outline_lines(sh))  # fmt: skip
         else:  # a hull: a plate, a cart (on wheels), a prism
             body = polygon(sh.poly, 'fill="white" stroke-width="1.5"')
+            edges = _outline_lines(sh)
             if kinds.get(name) == "cart":
-                body += "".join(circle(c, 4.5, 'fill="white" stroke-width="1.2"')
-                                for c in _cart_wheels(sh, lay, name))  # fmt: skip
-            cv.add("body", name, body, _outline_lines(sh))
+                wheels = _cart_wheels(sh, lay, name)
+                body += "".join(circle(c, 4.5, 'fill="white" stroke-width="1.2"') for c in wheels)
+                edges += [seg for c in wheels for seg in _circle_lines(c, 4.5)]
+            cv.add("body", name, body, edges)
     for c in lay.ev.model.scene.connections:  # a bracket or hanger: a bar between the centres
         if isinstance(c, (Attached, Carried)):
             owner = c.to if isinstance(c, Attached) else c.carrier
@@ -301,7 +312,8 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
             cv.bars.append((pa, pb))
     for name, sh in lay.shapes.items():
         if sh.kind == "rod" and sh.ends and math.dist(*sh.ends) < 1.0:  # a hinge
-            cv.add("body", name, circle(sh.centre, 4.0, 'fill="white" stroke-width="1.2"'))
+            cv.add("body", name, circle(sh.centre, 4.0, 'fill="white" stroke-width="1.2"'),
+                   _circle_lines(sh.centre, 4.0))  # fmt: skip
         elif sh.kind == "rod" and sh.ends and name in slotted:  # a slotted lever
             u = unit(*sh.ends)
             v = (-u[1] * 3.5, u[0] * 3.5)
@@ -395,11 +407,13 @@ def _bearings(cv: Canvas, lay: Layout, model: Model) -> None:
         base = add(apex, d, 16)
         b1, b2 = add(base, v, -9), add(base, v, 9)
         body = polygon((apex, b1, b2), 'fill="none" stroke-width="1.2"')
-        body += hatch(add(b1, v, -4), add(b2, v, 4), d)
+        h1, h2 = add(b1, v, -4), add(b2, v, 4)
+        body += hatch(h1, h2, d)
         strut = [(c, apex)] if r else []
         body += "".join(line(a, b, 1.6) for a, b in strut)
         cv.add("support", "axle-" + "-".join(bodies), body,
-               [(apex, b1), (apex, b2), (b1, b2), *strut])  # fmt: skip
+               [(apex, b1), (apex, b2), (b1, b2), (h1, h2), (add(h1, d, 6), add(h2, d, 6)),
+                *strut])  # fmt: skip
 
 
 def _threads(cv: Canvas, lay: Layout, model: Model) -> None:

@@ -27,6 +27,7 @@ SIZE = 13  # label font size (px); the contract's least is 12
 GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "phi": "φ", "theta": "θ",
          "psi": "ψ", "omega": "ω", "xi": "ξ", "eta": "η"}  # fmt: skip
 SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+POLYGON = re.compile(r'<polygon points="([^"]*)"')  # a drawn polygon's points (obstacles)
 
 
 def n2(v: float) -> str:
@@ -119,10 +120,15 @@ class Canvas:
     bars: list[tuple[Pt, Pt]] = field(default_factory=list)  # links drawn (point lookup)
 
     def add(self, role: str, name: str, body: str, lines: Sequence[tuple[Pt, Pt]] = ()) -> None:
-        """Append a group of SVG elements with its role and name; ``lines`` are obstacles."""
+        """Append a group of SVG elements with its role and name; ``lines`` are obstacles.
+
+        The edges of every polygon in ``body`` (arrow heads, brackets) are obstacles too."""
         self.out.append(f'<g data-role="{role}" data-name="{escape(name, {chr(34): "&quot;"})}">'
                         f"{body}</g>")  # fmt: skip
         self.lines += lines
+        for m in POLYGON.finditer(body):
+            ps = [(float(x), float(y)) for x, y in re.findall(r"(-?[\d.]+),(-?[\d.]+)", m[1])]
+            self.lines += list(zip(ps, [*ps[1:], ps[0]], strict=True))
 
     def box(self, at: Pt, text: str, anchor: str, size: float) -> Box:
         w = text_width(text, size)
@@ -153,7 +159,7 @@ class Canvas:
             dirs.sort(key=lambda d: -(d[0] * prefer[0] + d[1] * prefer[1]))
         w, h = text_width(text, size), size
         best: tuple[float, Box] | None = None
-        for k in (1.0, 1.7, 2.5, 3.5):
+        for k in (1.0, 1.7, 2.5, 3.5, 5.0, 7.0):
             for d in dirs:
                 # The box's centre sits at dist along d, pushed out by half its extent along d.
                 off = k * dist + abs(d[0]) * w / 2 + abs(d[1]) * h / 2
@@ -170,7 +176,7 @@ class Canvas:
         x0, y0, x1, y1 = best[1]
         self.labels.append(best[1])
         self.add(role if role != "label" else "label", name,
-                 f'<text x="{n2((x0 + x1) / 2)}" y="{n2(y1 - 0.18 * size)}" text-anchor="middle" '
+                 f'<text x="{n2((x0 + x1) / 2)}" y="{n2(y1)}" text-anchor="middle" '
                  f'font-size="{size:g}" fill="black" stroke="none"{extra}>{escape(text)}</text>')  # fmt: skip
         return (x0 + x1) / 2, (y0 + y1) / 2
 
