@@ -4,8 +4,8 @@ For each figure (:mod:`dynagrade.figcheck`): well-formed, canvas size, every ele
 role and name, no body hidden under filled elements drawn later, every thread end on a body's
 outline or a support, no two labels overlapping, text >= 12 px; labelled: every body's number,
 every point the variant's text names, every geometric given of the scene; every coordinate drawn
-with an arrow.  Today's figures of 8.2 v5 and 8.6 v5 (before the fix) are kept under
-``tests/data/figures`` and must fail the same checks.
+with an arrow; no label box crossing a drawn line (issue 9).  Today's figures of 8.2 v5 and
+8.6 v5 (before the fix) are kept under ``tests/data/figures`` and must fail the same checks.
 """
 
 from __future__ import annotations
@@ -46,6 +46,13 @@ def test_figure_meets_the_contract(task: str, variant: str) -> None:
     svg, needed, coordinates = figure(task, variant)
     problems = figcheck.check(svg, labels=needed, coordinates=coordinates)
     assert problems == []
+
+
+@pytest.mark.parametrize(("task", "variant"), CASES, ids=[f"{t}-v{v}" for t, v in CASES])
+def test_no_label_crosses_a_line(task: str, variant: str) -> None:
+    root, problems = figcheck.parse(figure(task, variant)[0])
+    assert root is not None, problems
+    assert figcheck.labels_crossing_lines(root) == []
 
 
 @pytest.mark.parametrize(

@@ -264,17 +264,14 @@ def _bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: _Marks,
                 body += circle(sh.centre, sh.inner, 'fill="none" stroke-width="1"')
             cv.add("body", name, body, _outline_lines(sh))
             if name in still:
-                ticks = [f"M {n2(sh.centre[0] + sh.radius * math.cos(a))},"
-                         f"{n2(sh.centre[1] + sh.radius * math.sin(a))} l "
-                         f"{n2(7 * math.cos(a + 0.5))},{n2(7 * math.sin(a + 0.5))}"
-                         for a in (2 * math.pi * k / 28 for k in range(28))]  # fmt: skip
                 tips = [(add(sh.centre, (math.cos(a), math.sin(a)), sh.radius),
                          (7 * math.cos(a + 0.5), 7 * math.sin(a + 0.5)))
                         for a in (2 * math.pi * k / 28 for k in range(28))]  # fmt: skip
-                cv.add(
-                    "support", f"fixed-{name}", f'<path d="{" ".join(ticks)}" stroke-width="0.7"/>',
-                    [(p, add(p, d)) for p, d in tips],
+                ticks = " ".join(
+                    f"M {n2(p[0])},{n2(p[1])} l {n2(d[0])},{n2(d[1])}" for p, d in tips
                 )
+                cv.add("support", f"fixed-{name}", f'<path d="{ticks}" stroke-width="0.7"/>',
+                       [(p, add(p, d)) for p, d in tips])  # fmt: skip
         elif sh.kind == "box":
             x, y = sh.centre
             rot = f' transform="rotate({n2(sh.tilt)} {n2(x)} {n2(y)})"' if sh.tilt else ""

@@ -152,14 +152,18 @@ class Canvas:
               extra: str = "") -> Pt:  # fmt: skip
         """Place ``text`` near ``anchor`` (px) where it is free; return the box centre.
 
+        Tries 8 directions, then the 8 between them, at growing distances (up to 10 * dist):
+        the first spot free of lines, labels and the canvas edge wins, else the one in least
+        trouble.  The box tested is the one the contract reads (baseline at its foot).
         ``prefer``: a unit direction tried first (a label beside its arrow's tip)."""
         dirs = [(0.0, -1.0), (0.71, -0.71), (1.0, 0.0), (0.71, 0.71), (0.0, 1.0),
                 (-0.71, 0.71), (-1.0, 0.0), (-0.71, -0.71)]  # fmt: skip
+        dirs += [(math.cos(a), math.sin(a)) for a in (math.pi * (2 * k + 1) / 8 for k in range(8))]
         if prefer is not None:
             dirs.sort(key=lambda d: -(d[0] * prefer[0] + d[1] * prefer[1]))
         w, h = text_width(text, size), size
         best: tuple[float, Box] | None = None
-        for k in (1.0, 1.7, 2.5, 3.5, 5.0, 7.0):
+        for k in (1.0, 1.7, 2.5, 3.5, 5.0, 7.0, 10.0):
             for d in dirs:
                 # The box's centre sits at dist along d, pushed out by half its extent along d.
                 off = k * dist + abs(d[0]) * w / 2 + abs(d[1]) * h / 2
