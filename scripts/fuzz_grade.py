@@ -247,8 +247,10 @@ def check_run(folder: Path, manifest: Manifest, work: Path) -> tuple[int, float]
     files = sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
     assert [row.file for row in first.files] == files, "not one row per file"
     assert sorted(r.file for r in first.rows if r.file is not None) == files
-    claimed = {row.id for row in first.files}
-    missing = [s for s in manifest.students if s.id not in claimed]
+    # A student's task is missing unless some file claims that student *and* that task: a file
+    # that names a task the student was not given is refused and leaves the real task missing.
+    claimed = {(row.id, row.task) for row in first.files}
+    missing = [s for s in manifest.students if (s.id, s.task) not in claimed]
     assert sum(first.counts.values()) == len(files) + len(missing)
     assert first.counts["missing"] == len(missing)
     for row in first.files:
