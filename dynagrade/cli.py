@@ -75,6 +75,21 @@ app = App(
 FLAG = {"metavar": ""}
 """Option settings of a flag: it takes no value, so its help shows none."""
 
+# The arguments that name one variant, shared by `solve` and `figure`.
+TaskArgument = Annotated[
+    str | None, typer.Argument(metavar="TASK", help="task, e.g. 8.1", show_default=False)
+]
+VariantArgument = Annotated[
+    str | None,
+    typer.Argument(metavar="VARIANT", help="variant, e.g. 4 or example", show_default=False),
+]
+VariantFileOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--file", metavar="FILE", help="a variant file of your own (instead of TASK VARIANT)"
+    ),
+]
+
 
 def _examples(*lines: str) -> str:
     """Return a help epilog listing example command lines, one per line."""
@@ -213,19 +228,9 @@ def tasks() -> None:
     "dynagrade solve 8.1 4", "dynagrade solve 8.6 example --json",
     "dynagrade solve --file my_variant.yaml"))  # fmt: skip
 def solve(
-    task: Annotated[
-        str | None, typer.Argument(metavar="TASK", help="task, e.g. 8.1", show_default=False)
-    ] = None,
-    variant: Annotated[
-        str | None,
-        typer.Argument(metavar="VARIANT", help="variant, e.g. 4 or example", show_default=False),
-    ] = None,
-    file: Annotated[
-        Path | None,
-        typer.Option(
-            "--file", metavar="FILE", help="a variant file of your own (instead of TASK VARIANT)"
-        ),
-    ] = None,
+    task: TaskArgument = None,
+    variant: VariantArgument = None,
+    file: VariantFileOption = None,
     as_json: Annotated[
         bool, typer.Option("--json", help="print JSON (the schema is in the README)", **FLAG)
     ] = False,
@@ -246,19 +251,9 @@ def solve(
     "dynagrade figure 8.1 4", "dynagrade figure 8.6 example -o fig.svg",
     "dynagrade figure --file my_variant.yaml -o mine.svg"))  # fmt: skip
 def figure(
-    task: Annotated[
-        str | None, typer.Argument(metavar="TASK", help="task, e.g. 8.1", show_default=False)
-    ] = None,
-    variant: Annotated[
-        str | None,
-        typer.Argument(metavar="VARIANT", help="variant, e.g. 4 or example", show_default=False),
-    ] = None,
-    file: Annotated[
-        Path | None,
-        typer.Option(
-            "--file", metavar="FILE", help="a variant file of your own (instead of TASK VARIANT)"
-        ),
-    ] = None,
+    task: TaskArgument = None,
+    variant: VariantArgument = None,
+    file: VariantFileOption = None,
     output: Annotated[
         Path, typer.Option("-o", "--output", metavar="SVG", help="SVG file to write")
     ] = Path("figure.svg"),
