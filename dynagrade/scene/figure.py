@@ -46,14 +46,14 @@ from dynagrade.scene.connections import (
 )
 from dynagrade.scene.expressions import angle, value
 from dynagrade.scene.figure_names import called, carriers, force_letter
-from dynagrade.scene.figure_svg import GREEK
+from dynagrade.scene.figure_svg import GREEK, Pt
+from dynagrade.scene.figure_svg import add as _add
 from dynagrade.scene.forces import BrakeShoe, Couple, Push, Spring
 from dynagrade.scene.model import Model
 
 W, H = 560, 400
 ML, MR, MT, MB = 44, 44, 36, 32  # margins (px); each note adds a line at the bottom
 BOX = (26.0, 16.0)  # a load's box (px)
-Pt = tuple[float, float]
 
 
 @dataclass(frozen=True)
@@ -108,19 +108,6 @@ class Layout:
     def px(self, p: Pt) -> Pt:
         """Return the SVG point of a world point (m, y up)."""
         return self.origin[0] + self.scale * p[0], self.origin[1] - self.scale * p[1]
-
-
-def _n(v: float) -> str:
-    text = f"{v:.2f}"
-    return "0.00" if text == "-0.00" else text
-
-
-def _pts(*ps: Pt) -> str:
-    return " ".join(f"{_n(x)},{_n(y)}" for x, y in ps)
-
-
-def _add(p: Pt, u: Pt, t: float = 1.0) -> Pt:
-    return p[0] + t * u[0], p[1] + t * u[1]
 
 
 def _math(text: str | float | int) -> str:
