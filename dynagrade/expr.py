@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import ast
 import math
+import operator
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -33,6 +34,11 @@ MAX_POWER_DEGREE = 100
 """Largest product of nested exponents, ``(x^10)^10``; bounds the size of exact sympy numbers."""
 MAX_MAGNITUDE = 1e300
 """Largest size of any intermediate value of a constant in an answer (far beyond physics)."""
+
+_SYMBOLIC_OPS: dict[str, Callable[[sympy.Expr, sympy.Expr], sympy.Expr]] = {
+    "+": operator.add, "-": operator.sub, "*": operator.mul, "/": operator.truediv,
+}  # fmt: skip
+"""Binary operators on sympy terms; any other operator is the power."""
 
 CONSTANTS: dict[str, float] = {"pi": math.pi, "e": math.e}
 
@@ -241,15 +247,7 @@ class Binary(Expr):
 
     def _sympy(self, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
         a, b = self.left._sympy(symbols), self.right._sympy(symbols)
-        if self.op == "+":
-            return a + b
-        if self.op == "-":
-            return a - b
-        if self.op == "*":
-            return a * b
-        if self.op == "/":
-            return a / b
-        return a**b
+        return _SYMBOLIC_OPS.get(self.op, operator.pow)(a, b)
 
     def _precedence(self) -> int:
         return _PRECEDENCE[self.op]
@@ -398,15 +396,7 @@ def _folded(expr: Expr, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
         return _SYMPY_FUNCTIONS[expr.func](_folded(expr.arg, symbols))
     if isinstance(expr, Binary):
         a, b = _folded(expr.left, symbols), _folded(expr.right, symbols)
-        if expr.op == "+":
-            return a + b
-        if expr.op == "-":
-            return a - b
-        if expr.op == "*":
-            return a * b
-        if expr.op == "/":
-            return a / b
-        return a**b
+        return _SYMBOLIC_OPS.get(expr.op, operator.pow)(a, b)
     raise TypeError(f"unknown node {expr!r}")
 
 
