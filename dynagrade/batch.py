@@ -209,7 +209,7 @@ class _Grader:
                     f"but variant {assignment.variant} was assigned to {assignment.id}"
                 )
             try:
-                key = self.manifest.key_for(assignment.task, assignment.variant)
+                key = self.manifest.key_of(assignment)
             except KeyError:
                 raise SubmissionRejected(
                     f"{file}: the manifest has no answer key for task {assignment.task} "
@@ -550,7 +550,7 @@ def _template(grader: _Grader, a: Assignment) -> str | None:
     from dynagrade.generate import template_text
 
     try:
-        key = grader.manifest.key_for(a.task, a.variant)
+        key = grader.manifest.key_of(a)
     except KeyError:
         return None
     rows = []
@@ -563,7 +563,7 @@ def _template(grader: _Grader, a: Assignment) -> str | None:
 
 def _labels(manifest: Manifest, a: Assignment) -> dict[str, str]:
     try:
-        key = manifest.key_for(a.task, a.variant)
+        key = manifest.key_of(a)
     except KeyError:
         return {}
     return {name: answer.label for name, answer in key.answers.items()}

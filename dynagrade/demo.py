@@ -133,7 +133,7 @@ def write_submissions(manifest: Manifest, folder: Path) -> list[str]:
     written: list[Path] = []
     for a in manifest.students:
         i, j = order.index(a.id), manifest.tasks.index(a.task)
-        key = manifest.key_for(a.task, a.variant)
+        key = manifest.key_of(a)
         label = f"{a.id} task {a.task}"
         if i == ONE_FILE_STUDENT:
             one_file.append((a.task, a.variant, right_answers(key) if j else _partly(key)))

@@ -62,7 +62,7 @@ def answer_names(manifest: Manifest, task: str | None = None) -> list[str]:
 
 def max_points(manifest: Manifest, a: Assignment) -> float:
     """The most a student can score on an assignment (the weights of its key)."""
-    key = manifest.key_for(a.task, a.variant)
+    key = manifest.key_of(a)
     return sum(answer.weight for answer in key.answers.values())
 
 

@@ -60,6 +60,14 @@ class Manifest(Record):
         """Return the key of a task's variant (KeyError if the manifest has none)."""
         return self.keys[key_id(task, variant)]
 
+    def key_of(self, entry: Assignment) -> AnswerKey:
+        """Return the key a student's sheet was made from (KeyError if the manifest has none).
+
+        Grading asks for a student's key through this, never through the variant alone: a
+        student given a data set of their own has a key of their own.
+        """
+        return self.key_for(entry.task, entry.variant)
+
     def assignment(self, student_id: str, task: str) -> Assignment | None:
         """Return the entry of a student's task, or None if that task was not handed to them."""
         for entry in self.students:

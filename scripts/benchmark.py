@@ -321,7 +321,7 @@ def write_submissions(manifest, folder: Path) -> dict[str, int]:
     kinds += ["malformed YAML"] * 2 + ["binary junk"]
     counts: dict[str, int] = {}
     for i, s in enumerate(manifest.students):
-        key = manifest.key_for(s.task, s.variant)
+        key = manifest.key_of(s)
         answers = right_answers(key)
         kind = kinds[i % len(kinds)]
         path = folder / f"{s.id}.yaml"

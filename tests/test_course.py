@@ -197,7 +197,7 @@ def _one_file(folder: Path, m: Manifest) -> None:
 
 
 def _key(m: Manifest, a: Assignment) -> AnswerKey:
-    return m.key_for(a.task, a.variant)
+    return m.key_of(a)
 
 
 LAYOUTS = {"by-task": _by_task, "flat": _flat, "per-student": _per_student, "one-file": _one_file}
