@@ -10,7 +10,9 @@ An entry depends on the variant file and the task's shared files (``task.yaml``,
 top-level lists (which variants have friction, which mechanisms are horizontal) change what a row
 means, so a digest of the row alone could trust a stale key.
 
-:func:`run_checks` and :func:`prebuild` spread the work over a process pool.
+:func:`run_checks` and :func:`prebuild` spread the work over worker processes: each worker walks
+its own stretch of the jobs, a task at a time, and takes jobs from the others' ends when its own
+are done; the workers fork from a server that imported the solvers once.
 """
 
 from __future__ import annotations
@@ -367,17 +369,78 @@ def _build_job(job: Job, kinds: tuple[str, ...]) -> str | None:
     return None
 
 
-LONGEST_FIRST = ("8.6", "8.3", "8.5", "8.2", "8.4", "8.1")
-"""Tasks by the typical cost of a variant's checks, most expensive first."""
+ORDER = ("8.6", "8.3", "8.5", "8.2", "8.4", "8.1")
+"""Tasks in the order the pool lays them out: the symbolic tasks (8.6, 8.3) first, so that the
+jobs the workers take from each other at the end (:func:`_next_index`) are the short 8.1 solves."""
 
 
-def _longest_first(job: Job) -> tuple[int, bool]:
-    rank = LONGEST_FIRST.index(job.task) if job.task in LONGEST_FIRST else 0
-    return rank, job.label != "example"  # a worked example is often the largest scene
+def _schedule(jobs: Sequence[Job]) -> list[int]:
+    """Return the jobs' indices grouped by task (in :data:`ORDER`), a worked example first."""
+
+    def rank(i: int) -> tuple[int, bool]:
+        job = jobs[i]
+        return (ORDER.index(job.task) if job.task in ORDER else 0), job.label != "example"
+
+    return sorted(range(len(jobs)), key=rank)
 
 
-def _init_worker(cache_on: bool) -> None:
+def _segments(count: int, processes: int) -> list[int]:
+    """Return ``[start_0, end_0, start_1, end_1, ...]``: the run of jobs each worker begins with."""
+    bounds = [count * k // processes for k in range(processes + 1)]
+    return [b for k in range(processes) for b in (bounds[k], bounds[k + 1])]
+
+
+def _next_index(segments: Any, me: int) -> int | None:
+    """Take the next job of worker ``me``: the front of its own run, else the back of the longest
+    run left (work stealing).  Call with the segments' lock held.
+
+    Each worker so walks one stretch of the schedule, a task at a time, and meets a task's solvers
+    (their imports, their per-process caches of compiled models) once; only the stolen tails are
+    shared with another worker.
+    """
+    if segments[2 * me] < segments[2 * me + 1]:
+        segments[2 * me] += 1
+        return int(segments[2 * me] - 1)
+    left = [segments[2 * k + 1] - segments[2 * k] for k in range(len(segments) // 2)]
+    victim = max(range(len(left)), key=left.__getitem__)
+    if left[victim] <= 0:
+        return None
+    segments[2 * victim + 1] -= 1
+    return int(segments[2 * victim + 1])
+
+
+def _worker(
+    work: Callable[[Job], V], jobs: list[Job], segments: Any, me: int, results: Any, cache_on: bool
+) -> None:
+    """Run jobs until none is left, sending ``(index, ok, result or traceback)`` to the parent."""
+    import traceback
+
     cache.configure(enabled=cache_on)
+    while True:
+        with segments.get_lock():
+            index = _next_index(segments, me)
+        if index is None:
+            return
+        try:
+            results.put((index, True, work(jobs[index])))
+        except Exception:  # the parent raises it: a bug, not a bad variant (those are results)
+            results.put((index, False, traceback.format_exc()))
+
+
+def _context(jobs: Sequence[Job]) -> Any:
+    """Return the start method: a fork server that has imported the jobs' task modules once,
+    where the platform has one (Linux, macOS), else fresh ("spawn") processes.
+
+    Both start from a fresh interpreter, never a fork of the parent (its progress bar runs a
+    thread).  Spawned workers would each import sympy, scipy and the solvers (~4 CPU-seconds).
+    """
+    import multiprocessing
+
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(sorted({MODULES[j.task] for j in jobs if j.task in MODULES}))
+    return context
 
 
 def _in_pool(
@@ -386,7 +449,12 @@ def _in_pool(
     processes: int,
     advance: Callable[[], None] | None,
 ) -> Iterator[tuple[Job, V]]:
-    """Run ``work`` on every job, in this process or a pool of fresh ("spawn") processes."""
+    """Run ``work`` on every job, in this process or in worker processes; yield in jobs' order.
+
+    ``work`` must be picklable (a module-level function or a ``functools.partial`` of one).  An
+    exception in a worker is raised here with the worker's traceback; a worker that dies takes
+    the run with it (RuntimeError), rather than leaving jobs unreported.
+    """
     if processes <= 1 or len(jobs) <= 1:
         for job in jobs:
             result = work(job)
@@ -394,19 +462,61 @@ def _in_pool(
                 advance()
             yield job, result
         return
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
+    import queue
 
-    context = multiprocessing.get_context("spawn")  # no fork of a threaded parent (progress bar)
-    with ProcessPoolExecutor(
-        min(processes, len(jobs)), mp_context=context,
-        initializer=_init_worker, initargs=(cache.enabled(),),
-    ) as pool:  # fmt: skip
-        # Longest first, so that no process is left with a long job at the end: the symbolic
-        # tasks (8.6, 8.3) before the short 8.1 solves, which fill the gaps.
-        futures = {job: pool.submit(work, job) for job in sorted(jobs, key=_longest_first)}
-        for future in futures.values():
-            future.add_done_callback(lambda _: advance() if advance else None)
-        for job in jobs:
-            future = futures[job]
-            yield job, future.result()
+    processes = min(processes, len(jobs))
+    order = _schedule(jobs)
+    scheduled = [jobs[i] for i in order]
+    context = _context(jobs)
+    segments = context.Array("l", _segments(len(jobs), processes))
+    results = context.Queue()
+    workers_ = [
+        context.Process(
+            target=_worker,
+            args=(work, scheduled, segments, me, results, cache.enabled()),
+            daemon=True,
+        )
+        for me in range(processes)
+    ]
+    for p in workers_:
+        p.start()
+    done: dict[int, V] = {}
+    try:
+        for position in range(len(jobs)):
+            while position not in done:
+                try:
+                    index, ok, value = results.get(timeout=1.0)
+                except queue.Empty:
+                    dead = [p.exitcode for p in workers_ if p.exitcode not in (None, 0)]
+                    if dead:
+                        raise RuntimeError(
+                            f"a worker process died (exit code {dead[0]}) with "
+                            f"{len(jobs) - len(done)} of {len(jobs)} jobs unreported"
+                        ) from None
+                    continue
+                if not ok:
+                    raise RuntimeError(f"{scheduled[index].task} {scheduled[index].label}: "
+                                       f"the worker failed:\n{value}")  # fmt: skip
+                done[order[index]] = value
+                if advance:
+                    advance()
+            yield jobs[position], done[position]
+    finally:
+        for p in workers_:
+            if p.is_alive():
+                p.terminate()
+            p.join()
+        _stop_fork_server(context)
+
+
+def _stop_fork_server(context: Any) -> None:
+    """Stop the fork server once its workers are done, so that it does not linger holding the
+    solvers in memory, and so that its CPU time and its workers' count as this process's children
+    (``getrusage``, ``time``) as spawned workers' do.  ``_stop`` is private to multiprocessing:
+    where it is missing, the server simply ends with this process."""
+    if context.get_start_method() == "forkserver":
+        from multiprocessing import forkserver
+
+        stop = getattr(getattr(forkserver, "_forkserver", None), "_stop", None)
+        if stop is not None:
+            stop()
