@@ -51,11 +51,30 @@ class Rendered:
     md: str
 
 
-def _render_all() -> Iterator[Rendered]:
+SAMPLE = {
+    "8.1": ("10", "11", "example"),  # drawn not to scale; transcription notes
+    "8.2": ("20", "26", "example"),  # assumed values that change the answer and that cancel
+    "8.3": ("13", "29", "example"),
+    "8.4": ("7", "13", "example"),
+    "8.5": ("8", "13", "example"),
+    "8.6": ("11", "20", "example"),
+}
+"""The default run's sheets: 16 assumed values that change an answer, 16 that cancel."""
+
+
+class Sheets(list):  # list[Rendered]
+    """The rendered sheets: every bundled variant's (``slow``) or the sample's."""
+
+    def __init__(self, items: Iterator[Rendered], every: bool) -> None:
+        super().__init__(items)
+        self.every = every
+
+
+def _render_all(every: bool = True) -> Iterator[Rendered]:
     with pytest.MonkeyPatch.context() as mp:
         for task_id, task in tasks().items():
             mp.setattr(task, "figure", lambda scene: STUB_SVG)
-            for variant in task.variant_ids():
+            for variant in task.variant_ids() if every else SAMPLE[task_id]:
                 data = task.sheet_data(task.load(variant))
                 template = answer_template(data, STUDENT)
                 html, md = (
@@ -73,9 +92,13 @@ def _render_all() -> Iterator[Rendered]:
                 yield Rendered(task_id, variant, data, html, md)
 
 
-@pytest.fixture(scope="module")
-def sheets() -> list[Rendered]:
-    return list(_render_all())
+@pytest.fixture(
+    scope="module", params=["sample", pytest.param("all_variants", marks=pytest.mark.slow)]
+)
+def sheets(request: pytest.FixtureRequest) -> Sheets:
+    """The sheets of the sample, or of every variant (slow: ~100 CPU-seconds of solving, cold)."""
+    every = request.param == "all_variants"
+    return Sheets(_render_all(every), every)
 
 
 def prose_html(html: str) -> str:
@@ -94,8 +117,8 @@ def prose_md(md: str) -> str:
     return re.sub(r"\\(.)", r"\1", text)  # a Markdown escape is not what the reader sees
 
 
-def test_all_variants_are_rendered(sheets: list[Rendered]) -> None:
-    assert len(sheets) == 186
+def test_all_variants_are_rendered(sheets: Sheets) -> None:
+    assert len(sheets) == (186 if sheets.every else sum(map(len, SAMPLE.values())))
     assert {s.task for s in sheets} == {"8.1", "8.2", "8.3", "8.4", "8.5", "8.6"}
 
 
@@ -156,7 +179,7 @@ def flagged(task: str, variant: str) -> dict[str, dict]:
     return {n: a for n, a in (data.get("assumed") or {}).items() if a["changes_answer"]}
 
 
-def test_every_assumed_value_that_changes_an_answer_is_on_the_sheet(sheets: list[Rendered]) -> None:
+def test_every_assumed_value_that_changes_an_answer_is_on_the_sheet(sheets: Sheets) -> None:
     count = 0
     for s in sheets:
         for name, a in flagged(s.task, s.variant).items():
@@ -166,7 +189,7 @@ def test_every_assumed_value_that_changes_an_answer_is_on_the_sheet(sheets: list
             html_row = f'{_html_text(name)} = {_html_text(shown)} <span class="note">({ASSUMED_NOTE})</span>'
             assert html_row in s.html, (s.task, s.variant, html_row)
             count += 1
-    assert count >= 60
+    assert count >= (60 if sheets.every else 16)
 
 
 def _html_text(text: str) -> str:
@@ -175,7 +198,7 @@ def _html_text(text: str) -> str:
     return str(_html(text))
 
 
-def test_values_that_cancel_stay_off_and_reasons_go_to_the_key(sheets: list[Rendered]) -> None:
+def test_values_that_cancel_stay_off_and_reasons_go_to_the_key(sheets: Sheets) -> None:
     off = 0
     for s in sheets:
         path = VARIANTS_ROOT / s.task / _file(s.variant)
@@ -187,7 +210,7 @@ def test_values_that_cancel_stay_off_and_reasons_go_to_the_key(sheets: list[Rend
             assert any(note.startswith(f"Assumed {name} = ") for note in s.data.key_notes)
         for note in s.data.key_notes:
             assert note not in s.html and note not in s.md
-    assert off > 50
+    assert off >= (51 if sheets.every else 16)
 
 
 def test_the_key_shows_the_transcription_notes() -> None:
