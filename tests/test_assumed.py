@@ -23,10 +23,11 @@ from dynagrade.models import (
 )
 from dynagrade.tasks.registry import VARIANTS_ROOT, get_task
 
+FAST = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: every xdist worker collects this
 FILES = sorted(
     p
     for p in VARIANTS_ROOT.glob("8.*/*.yaml")
-    if (yaml.safe_load(p.read_text(encoding="utf-8")) or {}).get("assumed")
+    if (yaml.load(p.read_text(encoding="utf-8"), Loader=FAST) or {}).get("assumed")
 )
 SAMPLE = ("8.2/v28", "8.4/v04", "8.6/v06")
 """A changed acceleration, values tied by the table's r2 = r3, equations of motion."""

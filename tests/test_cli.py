@@ -306,6 +306,7 @@ def test_grade_with_a_broken_manifest(tmp_path):
     assert res.exit_code == 2 and "manifest.json" in res.output and "not JSON" in res.output
 
 
+@pytest.mark.slow  # six tasks for ten students, cold (~90 CPU-s): CI runs it; test_course.py runs a course by default
 def test_demo_runs_the_whole_course(tmp_path):
     res = run("demo", "--out", str(tmp_path / "demo"))
     assert res.exit_code == 0, res.output
