@@ -1286,6 +1286,57 @@ def _median_of(runs: int, fn: Callable[[], float]) -> dict:
     }
 
 
+PER_JOB = """
+import json, sys, time
+t0 = time.process_time()
+from dynagrade import cache
+cache.configure(enabled=False)
+from dynagrade.tasks.registry import MODULES, get_task, jobs_of
+import importlib
+for module in MODULES.values():
+    importlib.import_module(module)
+imports = time.process_time() - t0
+rows = []
+for task in json.loads(sys.argv[1]):
+    for job in jobs_of(task):
+        t = time.process_time()
+        try:
+            get_task(job.task).check_file(job.path)
+        except ValueError:
+            pass
+        rows.append([job.task, job.label, time.process_time() - t])
+print(json.dumps({"imports": imports, "rows": rows}))
+"""
+
+
+def _check_cost_per_job(tasks: list[str] | None) -> dict:
+    """CPU time of every variant's checks in one process (imports apart): the critical path.
+
+    With two processes the run cannot take less than the longest job, nor less than half of the
+    total, and the imports are paid once before any job starts (the fork server's preload), so
+    ``bound_2`` = (imports + total) / (imports + max(longest, total / 2)).
+    """
+    proc = subprocess.run([sys.executable, "-c", PER_JOB, json.dumps(tasks or [None])],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    data = json.loads(proc.stdout)
+    rows = data["rows"]
+    total = sum(r[2] for r in rows)
+    longest = max(rows, key=lambda r: r[2])
+    imports = data["imports"]
+    by_task: dict[str, float] = {}
+    for task, _, cpu in rows:
+        by_task[task] = by_task.get(task, 0.0) + cpu
+    return {
+        "jobs": len(rows),
+        "total_cpu_s": total,
+        "import_cpu_s": imports,
+        "longest": longest,
+        "by_task_cpu_s": by_task,
+        "bound_2": (imports + total) / (imports + max(longest[2], total / 2)),
+        "rows": rows,
+    }
+
+
 def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, float]]:
     """Where ``grade_folder`` spends its time: cumulative seconds of its main parts (cProfile)."""
     import cProfile
@@ -1407,7 +1458,15 @@ def install_figures(
             )
         result["check_cold"] = {"tasks": check_tasks or "all", "j1": check[1], "j2": check[2],
                                 "speedup": check[1]["median_s"] / check[2]["median_s"],
-                                "parallel_overhead": check[2]["cpu_median_s"] / check[1]["cpu_median_s"]}  # fmt: skip
+                                "parallel_overhead": check[2]["cpu_median_s"] / check[1]["cpu_median_s"],
+                                "per_job": _check_cost_per_job(check_tasks)}  # fmt: skip
+        pj = result["check_cold"]["per_job"]
+        print(
+            f"    per job (one process, cache off): {pj['jobs']} jobs, {pj['total_cpu_s']:.1f} CPU-s; "
+            f"longest {pj['longest'][0]} {pj['longest'][1]} {pj['longest'][2]:.2f} s; imports "
+            f"{pj['import_cpu_s']:.1f} s; bound on 2 processes {pj['bound_2']:.2f}×",
+            flush=True,
+        )
 
     if "grade" in sections:
         print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
@@ -1490,6 +1549,10 @@ def print_install(r: dict) -> None:
         print(f"| `check {c['tasks']}` cold, `-j 1` / `-j 2` | {c['j1']['median_s']:.0f} s / "
               f"{c['j2']['median_s']:.0f} s = {c['speedup']:.2f}× | {c['j1']['cpu_median_s']:.0f} s / "
               f"{c['j2']['cpu_median_s']:.0f} s | ≥ 1.8× |")  # fmt: skip
+        pj = c["per_job"]
+        print(f"| `check {c['tasks']}`: longest job / all jobs / imports, one process | "
+              f"| {pj['longest'][2]:.1f} s ({pj['longest'][0]} {pj['longest'][1]}) / "
+              f"{pj['total_cpu_s']:.0f} s / {pj['import_cpu_s']:.1f} s: bound {pj['bound_2']:.2f}× | |")  # fmt: skip
     if gr:
         print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
               f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | "
