@@ -41,14 +41,26 @@ def test_every_variant_is_covered() -> None:
     assert len(CASES) == 155
 
 
-@pytest.mark.parametrize(("task", "variant"), CASES, ids=[f"{t}-v{v}" for t, v in CASES])
+@pytest.mark.parametrize(  # every 8th figure by default (20 of 155: ~125 CPU-s cold for all), all under slow
+    ("task", "variant"),
+    [
+        pytest.param(t, v, id=f"{t}-v{v}", marks=() if i % 8 == 0 else pytest.mark.slow)
+        for i, (t, v) in enumerate(CASES)
+    ],
+)
 def test_figure_meets_the_contract(task: str, variant: str) -> None:
     svg, needed, coordinates = figure(task, variant)
     problems = figcheck.check(svg, labels=needed, coordinates=coordinates)
     assert problems == []
 
 
-@pytest.mark.parametrize(("task", "variant"), CASES, ids=[f"{t}-v{v}" for t, v in CASES])
+@pytest.mark.parametrize(  # every 8th figure by default (20 of 155: ~125 CPU-s cold for all), all under slow
+    ("task", "variant"),
+    [
+        pytest.param(t, v, id=f"{t}-v{v}", marks=() if i % 8 == 0 else pytest.mark.slow)
+        for i, (t, v) in enumerate(CASES)
+    ],
+)
 def test_no_label_crosses_a_line(task: str, variant: str) -> None:
     root, problems = figcheck.parse(figure(task, variant)[0])
     assert root is not None, problems
