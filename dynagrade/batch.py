@@ -33,7 +33,9 @@ describes the latest run only.
 from __future__ import annotations
 
 import difflib
+import itertools
 import json
+import os
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -42,12 +44,22 @@ from types import MappingProxyType
 from typing import Literal
 
 from dynagrade import gradebook, reports
+from dynagrade.copies import CopyIndex, CopyMatch
 from dynagrade.grading.grade import (
     SubmissionRejected,
     grade_submission,
+    match_answer_names,
     read_submissions_with_notes,
 )
-from dynagrade.layout import Entry, display, owner_of, read_limited, safe_name, walk
+from dynagrade.layout import (
+    Entry,
+    display,
+    owner_of,
+    read_limited,
+    roster_names,
+    safe_name,
+    walk,
+)
 from dynagrade.manifest import Assignment, Manifest, write_atomic
 from dynagrade.models import AnswerKey, Grade, Submission
 
@@ -103,6 +115,9 @@ class Row:
     roster: bool
     names: Names = Names()
     modified: int = 0
+    copies: tuple[CopyMatch, ...] = ()
+    """Other students' keys this file's wrong answers match (:mod:`dynagrade.copies`): for the
+    instructor's gradebook and reports only, never for feedback or the score."""
 
 
 @dataclass(frozen=True)
@@ -164,33 +179,42 @@ def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
     return sub.model_copy(update={"answers": answers}), names
 
 
+_Graded = tuple[Grade, Names, tuple[CopyMatch, ...]]
+"""One task of a file: its grade, how its answer names were matched, the copy matches."""
+
+
 @dataclass
 class _Grader:
     """The manifest, indexed once for a batch by (student id, task)."""
 
     manifest: Manifest
+    detect_copies: bool = False
     assignments: dict[tuple[str, str], Assignment] = field(init=False)
     students: dict[str, list[Assignment]] = field(init=False)
+    copies: CopyIndex | None = field(init=False, default=None)
+    names: dict[str, str] | None = field(init=False, default=None)
 
     def __post_init__(self) -> None:
         self.assignments = {(a.id, a.task): a for a in self.manifest.students}
         self.students = {}
         for a in self.manifest.students:
             self.students.setdefault(a.id, []).append(a)
+        if self.detect_copies:
+            self.copies = CopyIndex(self.manifest)
 
-    def grade(self, path: Path, file: str) -> list[tuple[Grade, Names]]:
+    def grade(self, path: Path, file: str) -> list[_Graded]:
         """Grade one file (one Grade per task it carries); never raise for a bad file."""
         data: bytes | None = None
         try:
             data = read_limited(path, file)
             subs, notes = read_submissions_with_notes(data, source=file)
         except SubmissionRejected as error:
-            return [(self.refused(file, str(error), data), Names())]
+            return [(self.refused(file, str(error), data), Names(), ())]
         except Exception as error:  # a bug in reading must cost one row, not the batch
-            return [(self.refused(file, _internal(file, error), data), Names())]
+            return [(self.refused(file, _internal(file, error), data), Names(), ())]
         return [self._one(sub, file, notes) for sub in subs]
 
-    def _one(self, sub: Submission, file: str, notes: Sequence[str]) -> tuple[Grade, Names]:
+    def _one(self, sub: Submission, file: str, notes: Sequence[str]) -> _Graded:
         assignment = self.assignments.get((sub.id, sub.task))
         try:
             if sub.id not in self.students:
@@ -220,15 +244,34 @@ class _Grader:
                 matched, key, policy=self.manifest.policy, file=file, name=assignment.name,
                 notes=(*notes, *names.notes()),
             )  # fmt: skip
-            return _in_sheet_order(grade, assignment), names
+            return (
+                _in_sheet_order(grade, assignment),
+                names,
+                self._copies(assignment, key, grade, matched),
+            )
         except SubmissionRejected as error:
-            return _rejected(file, str(error), sub, assignment), Names()
+            return _rejected(file, str(error), sub, assignment), Names(), ()
         except Exception as error:  # a bug in grading must cost one row, not the batch
-            return _rejected(file, _internal(file, error), sub, assignment), Names()
+            return _rejected(file, _internal(file, error), sub, assignment), Names(), ()
+
+    def _copies(
+        self, assignment: Assignment, key: AnswerKey, grade: Grade, sub: Submission
+    ) -> tuple[CopyMatch, ...]:
+        """The other keys this file's wrong answers match; () when not asked or nothing wrong."""
+        if self.copies is None or not any(v.status == "wrong" for v in grade.verdicts):
+            return ()
+        lookup, _ = match_answer_names(sub.answers, key.answers)
+        answers = {name: sub.answers.get(lookup.get(name, name)) for name in key.answers}
+        try:
+            return self.copies.matches(assignment, key, grade, answers)
+        except Exception:  # copy detection is advice: a bug in it must never cost a grade
+            return ()
 
     def refused(self, file: str, reason: str, data: bytes | None) -> Grade:
         """A file that could not be read: say whose it is where its id or name tells."""
-        owner = owner_of(file, data, self.manifest)
+        if self.names is None:
+            self.names = roster_names(self.manifest)
+        owner = owner_of(file, data, self.manifest, self.names)
         known = owner.id in self.students
         assignment = self.assignments.get((owner.id or "", owner.task or ""))
         if known and owner.how:
@@ -272,7 +315,7 @@ def grade_file(path: Path, manifest: Manifest, *, file: str | None = None) -> Gr
 def grade_file_tasks(path: Path, manifest: Manifest, *, file: str | None = None) -> list[Grade]:
     """Grade one submission file: one Grade per task it carries."""
     name = file if file is not None else display(str(path))
-    return [grade for grade, _ in _Grader(manifest).grade(Path(path), name)]
+    return [grade for grade, _, _ in _Grader(manifest).grade(Path(path), name)]
 
 
 def _rejected(
@@ -312,7 +355,7 @@ def grade_folder(
     folder, out = Path(folder), Path(out)
     _check_paths(folder, out)
     entries = sorted(walk(folder), key=lambda e: e.file.split("/"))
-    grader = _Grader(manifest)
+    grader = _Grader(manifest, detect_copies=True)
     file_rows: list[Row] = []
     with _progress(len(entries), enabled=progress) as advance:
         for entry in entries:
@@ -331,7 +374,7 @@ def grade_folder(
 
 def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
     if entry.problem is not None:
-        graded = [(_rejected(entry.file, entry.problem, None, None), Names())]
+        graded: list[_Graded] = [(_rejected(entry.file, entry.problem, None, None), Names(), ())]
     else:
         graded = grader.grade(entry.path, entry.file)
     return [
@@ -347,8 +390,9 @@ def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
             roster=False,
             names=names,
             modified=entry.modified,
+            copies=copies,
         )
-        for g, names in graded
+        for g, names, copies in graded
     ]
 
 
@@ -433,6 +477,7 @@ def _write_outputs(
     manifest = grader.manifest
     written: list[Path] = []
     feedback_dir = out / "feedback"
+    feedback_dir.mkdir(parents=True, exist_ok=True)
     feedback = _feedback(grader, accounting)
     for name, text in feedback.items():
         path = feedback_dir / name
@@ -443,6 +488,7 @@ def _write_outputs(
     summary_rows = [
         reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade, r.task) for r in accounting
     ]
+    copies = copy_lines(rows)
     documents: list[tuple[str, str, str]] = [
         ("grades.json", _grades_json(rows), "utf-8"),
         (
@@ -451,10 +497,11 @@ def _write_outputs(
                 summary_rows,
                 roster_size=len(grader.students),
                 answer_names={t: gradebook.answer_names(manifest, t) for t in manifest.tasks},
+                copies=copies,
             ),
             "utf-8",
         ),
-        ("report.html", report_html.render(manifest, rows, accounting), "utf-8"),
+        ("report.html", report_html.render(manifest, rows, accounting, copies=copies), "utf-8"),
     ]
     for task in manifest.tasks:
         text = gradebook.task_csv(manifest, task, rows, dialect)
@@ -470,15 +517,53 @@ def _write_outputs(
     return written
 
 
+def copy_lines(rows: Sequence[Row]) -> list[reports.CopyLine]:
+    """The counted files with copy matches, in gradebook order (for summary.md, report.html)."""
+    return [
+        reports.CopyLine(
+            r.task or "", r.id or "", r.name or "", r.variant or "", r.file or "", r.copies
+        )
+        for r in rows
+        if r.roster and r.status == "graded" and r.copies
+    ]
+
+
 def _write_if_changed(path: Path, text: str, *, encoding: str = "utf-8") -> None:
     """Write atomically, unless the file already holds exactly this text (a re-run)."""
-    data = _printable(text)
     try:
-        if path.read_bytes() == data.encode(encoding):
+        data = text.encode(encoding)
+    except UnicodeEncodeError:
+        text = _printable(text)
+        data = text.encode(encoding)
+    try:
+        if path.read_bytes() == data:
             return
     except OSError:
         pass
-    write_atomic(path, data, encoding=encoding)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}-{next(_TEMPORARY)}.tmp")
+    try:
+        # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
+        fd = os.open(tmp, _TEMPORARY_FLAGS, 0o666)
+    except FileExistsError:  # a leftover of a crashed run with the same pid: a random name
+        write_atomic(path, text, encoding=encoding)
+        return
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)  # a reader sees the old file or the new one, never half of one
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+_TEMPORARY = itertools.count()
+_TEMPORARY_FLAGS = (
+    os.O_WRONLY
+    | os.O_CREAT
+    | os.O_EXCL
+    | getattr(os, "O_NOFOLLOW", 0)
+    | getattr(os, "O_CLOEXEC", 0)
+)
 
 
 def _grades_json(rows: list[Row]) -> str:
@@ -532,7 +617,7 @@ def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
         text = reports.feedback_markdown(
             student_id, assignments[0].name, sections,
             stray=tuple(_feedback_file(r) for r in stray),
-        )  # fmt: skip
+        )
         out[_unique_name(student_id, taken)] = text
     return out
 

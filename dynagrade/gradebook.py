@@ -5,7 +5,8 @@ Pure functions from the batch's rows (:class:`dynagrade.batch.Row`) to CSV text:
 * ``gradebook-<task>.csv``: a row per student of the task (manifest order): id, name, variant,
   file, status, score, max, percent; then per answer, in the sheet's order, what the student
   wrote (whitespace collapsed, a decimal comma read as a point), the verdict and the points;
-  then the reason.
+  then the reason, and ``copy check``: the other students' keys the file's wrong answers match
+  (:mod:`dynagrade.copies`; for the instructor, never in feedback or the score).
 * ``gradebook.csv``: a row per student: score, max and percent per task, then the total
   (points summed over the student's tasks, a task without a graded file counting 0 of its
   max) and notes naming the tasks not graded.
@@ -80,7 +81,7 @@ def task_csv(manifest: Manifest, task: str, rows: Sequence[Row], dialect: Dialec
     header = [*TASK_COLUMNS]
     for name in names:
         header += [name, f"{name} verdict", f"{name} points"]
-    writer.writerow([*header, "reason"])
+    writer.writerow([*header, "reason", "copy check"])
     for row in rows:
         if not row.roster or row.task != task:
             continue
@@ -99,7 +100,8 @@ def task_csv(manifest: Manifest, task: str, rows: Sequence[Row], dialect: Dialec
                 cells += ["", "", ""]
             else:
                 cells += [_cell(normalised(v.received)), v.status, _num(v.score, dialect)]
-        writer.writerow([*cells, _cell(row.reason)])
+        copies = "; ".join(m.describe() for m in row.copies) if grade else ""
+        writer.writerow([*cells, _cell(row.reason), _cell(copies)])
     return buffer.getvalue()
 
 

@@ -133,22 +133,30 @@ class Owner:
     how: str  # "" when the file's own id and task lines said it
 
 
-def owner_of(file: str, data: bytes | None, manifest: Manifest) -> Owner:
+def roster_names(manifest: Manifest) -> dict[str, str]:
+    """Map every name a file or folder may give a roster id by (the id, its file stems) to it."""
+    ids = {e.id for e in manifest.students}
+    by_name = {safe_name(i): i for i in ids} | {_template_name(i): i for i in ids}
+    return by_name | {i: i for i in ids}
+
+
+def owner_of(
+    file: str, data: bytes | None, manifest: Manifest, names: dict[str, str] | None = None
+) -> Owner:
     """Tell whose a file that cannot be read as a submission is (id and task), if anyone's.
 
     The file's own ``id:``/``task:`` lines count first (when only they are legible); else a
     roster id named by the file or a folder (``s05.yaml``, ``s05/8.2.yaml``) and a task named
-    by a folder or the file (``8.2/s05.yaml``), or the student's only task.
+    by a folder or the file (``8.2/s05.yaml``), or the student's only task.  ``names``: the
+    manifest's :func:`roster_names`, computed once for a batch of files.
     """
     fields = _field_lines(data)
-    ids = {e.id for e in manifest.students}
     parts = file.split("/")
     stems = [*parts[:-1], _stem(parts[-1])]
     how: list[str] = []
     student = fields.get("id")
     if student is None:
-        by_name = {safe_name(i): i for i in ids} | {_template_name(i): i for i in ids}
-        by_name |= {i: i for i in ids}
+        by_name = names if names is not None else roster_names(manifest)
         found = [by_name[p] for p in stems if p in by_name]
         if len(set(found)) == 1:
             student = found[0]

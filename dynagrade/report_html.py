@@ -9,6 +9,8 @@ computed from the same rows as the gradebooks, so that its numbers are theirs:
 * the mean score per variant, a variant flagged when its mean is :data:`FLAG_BELOW` percentage
   points or more below the mean of the task's other graded files (a hint that a reconstruction
   or a tolerance may be wrong, not proof: with few students per variant, look at the files);
+* the files whose wrong answers match another student's key (:mod:`dynagrade.copies`), with
+  the answers and the students named;
 * the accounting: students graded, refused or missing, files superseded by a later one, and
   every refused file with its reason.
 
@@ -200,8 +202,14 @@ def variants_svg(stats: TaskStats) -> str:
 # --------------------------------------------------------------------------- page
 
 
-def render(manifest: Manifest, rows: Sequence[Row], accounting: Sequence[Row]) -> str:
-    """Return the report page."""
+def render(
+    manifest: Manifest,
+    rows: Sequence[Row],
+    accounting: Sequence[Row],
+    *,
+    copies: Sequence[reports.CopyLine] = (),
+) -> str:
+    """Return the report page; ``copies``: the files whose answers match another student's key."""
     from markupsafe import Markup
 
     from dynagrade.sheets import environment
@@ -216,7 +224,8 @@ def render(manifest: Manifest, rows: Sequence[Row], accounting: Sequence[Row]) -
                 "answers": Markup(answers_svg(stats)),
                 "variants": Markup(variants_svg(stats)),
             }
-        tasks.append({"stats": stats, "plots": plots})
+        own_copies = [c for c in copies if c.task == task]
+        tasks.append({"stats": stats, "plots": plots, "copies": own_copies})
     files = [r for r in accounting if r.file is not None]
     status: Counter[str] = Counter(r.status for r in accounting)
     stray = [
@@ -235,6 +244,7 @@ def render(manifest: Manifest, rows: Sequence[Row], accounting: Sequence[Row]) -
             status={s: status.get(s, 0) for s in reports.ROW_STATUSES},
             stray=stray,
             flag_below=FLAG_BELOW,
+            copy_rule=reports.COPY_RULE,
             number=reports.number,
             fmt=lambda value: f"{value:.1f}",
         )

@@ -15,8 +15,12 @@ import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from dynagrade.models import Grade, Verdict
+
+if TYPE_CHECKING:
+    from dynagrade.copies import CopyMatch
 
 ROW_STATUSES = ("graded", "rejected", "duplicate", "missing")
 VERDICT_STATUSES = ("correct", "wrong", "invalid", "missing")
@@ -222,11 +226,33 @@ class SummaryRow:
     task: str | None = None
 
 
+@dataclass(frozen=True)
+class CopyLine:
+    """A counted file whose wrong answers match other students' keys (instructor only)."""
+
+    task: str
+    id: str
+    name: str
+    variant: str
+    file: str
+    matches: tuple[CopyMatch, ...]
+
+
+COPY_RULE = (
+    "Wrong answers without a named mistake that the grader, with the other key's tolerance, "
+    "would grade correct against another student's key of the task; reported when two or more "
+    "answers (the only answer of a one-answer task) match the same key, leaving out answers "
+    "that match the student's own key as well and common values (matching many keys). "
+    "Evidence to look at, not proof; grades are unchanged and students are not told."
+)
+
+
 def summary_markdown(
     rows: Sequence[SummaryRow],
     *,
     roster_size: int,
     answer_names: Mapping[str, Sequence[str]],
+    copies: Sequence[CopyLine] = (),
 ) -> str:
     """Return the instructor's summary of a batch.
 
@@ -254,6 +280,7 @@ def summary_markdown(
     for task, names in answer_names.items():
         lines += _answer_rates([g for g in graded if g.task == task], names, task)
     lines += _mistakes(graded)
+    lines += _copies(copies)
     lines += _listing(
         "Rejected files",
         [row for row in files if row.status == "rejected"],
@@ -325,6 +352,19 @@ def _mistakes(graded: Iterable[Grade]) -> list[str]:
         return [*lines, "none", ""]
     for mistake, count in sorted(counter.items(), key=lambda item: (-item[1], item[0])):
         lines.append(f"- {md(mistake)}: {count} answer{'s' if count != 1 else ''}")
+    return [*lines, ""]
+
+
+def _copies(copies: Sequence[CopyLine]) -> list[str]:
+    lines = ["## Answers that match another student's key", "", COPY_RULE, ""]
+    if not copies:
+        return [*lines, "none", ""]
+    for line in copies:
+        for match in line.matches:
+            lines.append(
+                f"- {md(line.id)} ({md(line.name)}, task {md(line.task)}, variant "
+                f"{md(line.variant)}, {code(line.file)}): {md(match.describe())}"
+            )
     return [*lines, ""]
 
 

@@ -303,7 +303,9 @@ def test_gradebook(batch: tuple[Path, Path, BatchResult]) -> None:
     assert header == [
         *("id", "name", "variant", "file", "status", "score", "max", "percent"),
         *("tau", "tau verdict", "tau points", "h", "h verdict", "h points", "reason"),
+        "copy check",  # one variant in this class: no other key to match (see test_copies.py)
     ]
+    assert all(row["copy check"] == "" for row in rows)
     assert [row["id"] for row in rows] == [sid for sid, _, _ in STUDENTS]  # one row each
     by_id = {row["id"]: row for row in rows}
     assert by_id["s1"]["status"] == "graded" and by_id["s1"]["percent"] == "100.0"

@@ -241,7 +241,8 @@ def test_every_row_of_every_task_gradebook(
         assert [r["id"] for r in rows] == [a.id for a in own]  # one row per student, in order
         sheet_names = list(dict.fromkeys(n for a in own for n in a.answers))
         header = list(rows[0])
-        assert header[8:-1] == [c for n in sheet_names for c in (n, f"{n} verdict", f"{n} points")]
+        assert header[8:-2] == [c for n in sheet_names for c in (n, f"{n} verdict", f"{n} points")]
+        assert header[-2:] == ["reason", "copy check"]
         for a, row in zip(own, rows, strict=True):
             key = _key(m, a)
             assert (row["name"], row["variant"]) == (

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Decimal
 from functools import lru_cache, partial
 
@@ -199,46 +200,39 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
     ``tolerance.sigfigs`` does not apply to expressions.  A wrong expression is matched against
     the key's mistakes and the reference with the opposite sign (y measured upward on a path).
     """
-    variable = answer.variable
-    names = {variable, *answer.parameters}
-    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if answer.parameters else {}
-    reference = _reference(answer.expr, frozenset(names), bool(answer.parameters))
+    prepared = prepare_expression(answer)
+    reference, points, env, ref_values = (
+        prepared.reference, prepared.points, prepared.env, prepared.ref_values,
+    )  # fmt: skip
+    variable, tol, scale, start = answer.variable, answer.tolerance, prepared.scale, prepared.start
+    low = answer.domain[0]
     reply = partial(
         verdict, answer.name, answer.weight, expected=f"{reference} ({answer.unit})", raw=raw
     )
     if _is_blank(raw):
         return reply("missing", "missing", "no answer given")
     try:
-        text, notes = expression_text(str(_scalar(raw)))
-        student = parse(_strip_lhs(text, variable, answer.name), names, **limits)
+        student, notes = read_expression(answer, raw)
     except AnswerInvalid as error:
         return reply("invalid", error.code, error.message)
     except ExprError as error:
         return reply("invalid", error.code, str(error))
-    low = answer.domain[0]
-    points = np.concatenate(([low], sample_points(answer.domain)))
-    env = {variable: points, **sample_parameters(answer.parameters, len(points))}
-    # A constant (y = 3) evaluates to a scalar: spread it over the samples.
-    ref_values = np.broadcast_to(reference.evaluate(env), points.shape)
-    if not np.all(np.isfinite(ref_values)):
-        raise ValueError(f"reference of {answer.name!r} is not finite on {answer.domain}")
     values = np.broadcast_to(student.evaluate(env), points.shape)
     undefined = ~np.isfinite(values[1:])
     if undefined.any():
         where = format_sig(float(points[1:][np.argmax(undefined)]), 3)
         message = f"your expression is undefined at {variable} = {where} {_variable_unit(answer)}, inside the domain"
         return reply("wrong", "undefined", _with_notes(message, notes))
-    tol = answer.tolerance
-    scale = float(np.max(np.abs(ref_values)))
-    is_path = variable == "x" and not answer.parameters
-    span = answer.domain[1] - answer.domain[0]
-    start = max(tol.abs, START_SHARE * tol.rel * max(scale, span)) if is_path else None
     off = _off(values, ref_values, tol, scale, start)
     if not off.any():
         return reply("correct", "correct", _with_notes("correct", notes))
     if not off[1:].any():
         where_start = format_sig(low, 3)
-        what = "a path must pass through its start point" if is_path else "check the initial value"
+        what = (
+            "a path must pass through its start point"
+            if prepared.is_path
+            else "check the initial value"
+        )
         message = (
             f"at {variable} = {where_start} {_variable_unit(answer)} your expression gives "
             f"{values[0]:.4g} {answer.unit}: {what}"
@@ -257,7 +251,7 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
             model = (
                 Negative(reference)
                 if expr is None
-                else _reference(expr, frozenset(names), bool(answer.parameters))
+                else _reference(expr, prepared.names, bool(answer.parameters))
             )
         except ExprError:
             continue  # a mistake model that cannot be read is not offered
@@ -271,6 +265,62 @@ def compare_expression(answer: ExpressionAnswer, raw: object) -> Verdict:
                 update={"mistake": mistake, "message": f"{wrong.message}; {hint}"}
             )
     return wrong
+
+
+@dataclass(frozen=True)
+class PreparedExpression:
+    """A key's expression made ready to compare: the samples and the bounds of its answer.
+
+    ``points[0]`` is the domain's start, then the :data:`SAMPLES` midpoints; ``env`` adds the
+    parameters' samples; ``start`` is the tight bound at a path's start point (None for a law).
+    """
+
+    reference: Expr
+    names: frozenset[str]
+    points: np.ndarray
+    env: dict[str, np.ndarray]
+    ref_values: np.ndarray
+    scale: float
+    start: float | None
+    is_path: bool
+    tolerance: Tolerance
+
+
+def prepare_expression(answer: ExpressionAnswer) -> PreparedExpression:
+    """Sample a key's expression over its domain (raise ValueError if it is not finite there)."""
+    names = frozenset({answer.variable, *answer.parameters})
+    reference = _reference(answer.expr, names, bool(answer.parameters))
+    low = answer.domain[0]
+    points = np.concatenate(([low], sample_points(answer.domain)))
+    env = {answer.variable: points, **sample_parameters(answer.parameters, len(points))}
+    # A constant (y = 3) evaluates to a scalar: spread it over the samples.
+    ref_values = np.broadcast_to(reference.evaluate(env), points.shape)
+    if not np.all(np.isfinite(ref_values)):
+        raise ValueError(f"reference of {answer.name!r} is not finite on {answer.domain}")
+    tol = answer.tolerance
+    scale = float(np.max(np.abs(ref_values)))
+    is_path = answer.variable == "x" and not answer.parameters
+    span = answer.domain[1] - answer.domain[0]
+    start = max(tol.abs, START_SHARE * tol.rel * max(scale, span)) if is_path else None
+    return PreparedExpression(reference, names, points, env, ref_values, scale, start, is_path, tol)
+
+
+def read_expression(answer: ExpressionAnswer, raw: object) -> tuple[Expr, tuple[str, ...]]:
+    """Parse a submitted expression in the answer's names; raise AnswerInvalid or ExprError."""
+    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if answer.parameters else {}
+    names = frozenset({answer.variable, *answer.parameters})
+    text, notes = expression_text(str(_scalar(raw)))
+    return parse(_strip_lhs(text, answer.variable, answer.name), names, **limits), notes
+
+
+def expression_matches(prepared: PreparedExpression, student: Expr) -> bool:
+    """Tell whether a parsed expression passes against a prepared key expression (as
+    :func:`compare_expression` grades it correct)."""
+    values = np.broadcast_to(student.evaluate(prepared.env), prepared.points.shape)
+    if not np.all(np.isfinite(values[1:])):
+        return False
+    off = _off(values, prepared.ref_values, prepared.tolerance, prepared.scale, prepared.start)
+    return not off.any()
 
 
 @lru_cache(maxsize=512)
