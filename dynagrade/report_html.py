@@ -1,6 +1,6 @@
 """The class report, ``report.html``: per task the scores, answers, mistakes, variants and files.
 
-One self-contained page (plots drawn by matplotlib as SVG and inlined; no script, no network),
+One self-contained page (plots drawn as SVG and inlined; no script, no network),
 computed from the same rows as the gradebooks, so that its numbers are theirs:
 
 * the score distribution of the graded files that count (percent, in bins of 10);
@@ -19,11 +19,12 @@ Deterministic: the SVG ids are salted with a constant and carry no date.
 
 from __future__ import annotations
 
-import io
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
+
+from markupsafe import escape
 
 from dynagrade import reports
 from dynagrade.gradebook import answer_names
@@ -135,68 +136,158 @@ def _variant_order(variant: str) -> tuple[int, str]:
 # --------------------------------------------------------------------------- plots
 
 
-def _svg(figure: object) -> str:
-    import matplotlib
-
-    buffer = io.StringIO()
-    with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": "dynagrade"}):
-        figure.savefig(buffer, format="svg", metadata={"Date": None})  # type: ignore[attr-defined]
-    text = buffer.getvalue()
-    return text[text.index("<svg") :]  # inline: no XML declaration or DOCTYPE
+PX_PER_INCH = 72
+"""The plots are drawn in points (1/72 inch), shown 90 mm wide by the page's style."""
+_FONT = 'font-family="DejaVu Sans, Arial, sans-serif"'
 
 
-def _figure(width: float = 4.2, height: float = 2.4, left: float = 0.5):  # type: ignore[no-untyped-def]
-    """A figure with fixed margins in inches (a layout engine would draw it twice: 2x slower)."""
-    from matplotlib.figure import Figure
+@dataclass(frozen=True)
+class _Axes:
+    """A plot area of a chart, in points: the data range of each axis mapped onto it."""
 
-    figure = Figure(figsize=(width, height))
-    figure.subplots_adjust(
-        left=left / width, right=1 - 0.15 / width, bottom=0.5 / height, top=1 - 0.3 / height
+    left: float
+    top: float
+    width: float
+    height: float
+    x_range: tuple[float, float]
+    y_range: tuple[float, float]
+
+    def x(self, value: float) -> float:
+        low, high = self.x_range
+        return self.left + self.width * (value - low) / (high - low)
+
+    def y(self, value: float) -> float:
+        low, high = self.y_range
+        return self.top + self.height * (1 - (value - low) / (high - low))
+
+
+def _chart(
+    size: tuple[float, float], margins: tuple[float, float, float, float],
+    x_range: tuple[float, float], y_range: tuple[float, float],
+) -> tuple[_Axes, list[str]]:  # fmt: skip
+    """Start a chart of ``size`` inches with (left, right, bottom, top) margins in inches."""
+    width, height = size[0] * PX_PER_INCH, size[1] * PX_PER_INCH
+    left, right, bottom, top = (m * PX_PER_INCH for m in margins)
+    axes = _Axes(left, top, width - left - right, height - top - bottom, x_range, y_range)
+    head = (
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:g}pt" height="{height:g}pt" '
+        f'viewBox="0 0 {width:g} {height:g}" {_FONT} font-size="8">'
     )
-    axes = figure.add_subplot()
-    axes.spines[["top", "right"]].set_visible(False)
-    axes.tick_params(labelsize=8)
-    return figure, axes
+    return axes, [head, f'<rect width="{width:g}" height="{height:g}" fill="#fff"/>']
+
+
+def _finish(parts: list[str], axes: _Axes, title: str, x_label: str, y_label: str) -> str:
+    """Draw the axis lines, the title and the labels; close the chart."""
+    bottom, right = axes.top + axes.height, axes.left + axes.width
+    parts += [
+        f'<path d="M{axes.left:.2f} {axes.top:.2f}V{bottom:.2f}H{right:.2f}" fill="none" '
+        f'stroke="#000" stroke-width="0.8"/>',
+        f'<text x="{axes.left + axes.width / 2:.2f}" y="{axes.top - 7:.2f}" font-size="9" '
+        f'text-anchor="middle">{escape(title)}</text>',
+        f'<text x="{axes.left + axes.width / 2:.2f}" y="{bottom + 24:.2f}" '
+        f'text-anchor="middle">{escape(x_label)}</text>',
+    ]
+    if y_label:
+        middle = axes.top + axes.height / 2
+        parts.append(
+            f'<text transform="translate({axes.left - 24:.2f} {middle:.2f}) rotate(-90)" '
+            f'text-anchor="middle">{escape(y_label)}</text>'
+        )
+    return "".join([*parts, "</svg>"])
+
+
+def _ticks_x(parts: list[str], axes: _Axes, ticks: Sequence[tuple[float, str]]) -> None:
+    bottom = axes.top + axes.height
+    for value, label in ticks:
+        x = axes.x(value)
+        parts.append(
+            f'<path d="M{x:.2f} {bottom:.2f}v3.5" stroke="#000" stroke-width="0.8"/>'
+            f'<text x="{x:.2f}" y="{bottom + 12:.2f}" text-anchor="middle">{escape(label)}</text>'
+        )
+
+
+def _ticks_y(parts: list[str], axes: _Axes, ticks: Sequence[tuple[float, str]]) -> None:
+    for value, label in ticks:
+        y = axes.y(value)
+        parts.append(
+            f'<path d="M{axes.left:.2f} {y:.2f}h-3.5" stroke="#000" stroke-width="0.8"/>'
+            f'<text x="{axes.left - 5:.2f}" y="{y + 3:.2f}" text-anchor="end">{escape(label)}</text>'
+        )
+
+
+def _bar(parts: list[str], x0: float, y0: float, x1: float, y1: float, colour: str) -> None:
+    """A bar between two corners in points (drawn only when it has an area)."""
+    width, height = abs(x1 - x0), abs(y1 - y0)
+    if width > 0 and height > 0:
+        parts.append(
+            f'<rect x="{min(x0, x1):.2f}" y="{min(y0, y1):.2f}" width="{width:.2f}" '
+            f'height="{height:.2f}" fill="{colour}" stroke="{_INK}" stroke-width="0.8"/>'
+        )
+
+
+def _count_ticks(top: int) -> list[tuple[float, str]]:
+    """Whole-number ticks 0..top, at most about six of them."""
+    nice = (n * 10**k for k in range(12) for n in (1, 2, 5))
+    step = next(n for n in nice if top / n <= 6)
+    top = -(-top // step) * step  # up to a whole step
+    return [(float(n), str(n)) for n in range(0, top + 1, step)]
+
+
+PERCENT_TICKS = [(float(n), str(n)) for n in range(0, 101, 20)]
 
 
 def distribution_svg(stats: TaskStats) -> str:
-    """A histogram of the graded students' percentages."""
-    figure, axes = _figure()
-    axes.hist(stats.percents, bins=list(BINS), color=_ACCENT, edgecolor=_INK)
-    axes.set_xlim(0, 100)
-    axes.set_xlabel("score (%)", fontsize=8)
-    axes.set_ylabel("students", fontsize=8)
-    axes.yaxis.get_major_locator().set_params(integer=True)
-    axes.set_title("score distribution", fontsize=9)
-    return _svg(figure)
+    """A histogram of the graded students' percentages (bins of 10; 100 % in the last)."""
+    counts = [0] * (len(BINS) - 1)
+    for value in stats.percents:
+        counts[min(int(value // 10), len(counts) - 1) if value >= 0 else 0] += 1
+    top = max(max(counts, default=0), 1)
+    ticks = _count_ticks(top)
+    axes, parts = _chart((4.2, 2.4), (0.5, 0.15, 0.5, 0.3), (0, 100), (0, ticks[-1][0] or 1))
+    for n, count in enumerate(counts):
+        _bar(parts, axes.x(BINS[n]), axes.y(0), axes.x(BINS[n + 1]), axes.y(count), _ACCENT)
+    _ticks_x(parts, axes, PERCENT_TICKS)
+    _ticks_y(parts, axes, ticks)
+    return _finish(parts, axes, "score distribution", "score (%)", "students")
 
 
 def answers_svg(stats: TaskStats) -> str:
     """Horizontal bars: the success rate of each answer some graded sheet asks."""
-    asked = [a for a in stats.answers if a.asked][::-1]
+    asked = [a for a in stats.answers if a.asked]
     longest = max((len(a.name) for a in asked), default=1)
-    figure, axes = _figure(height=0.9 + 0.22 * max(1, len(asked)), left=0.25 + 0.07 * longest)
-    axes.barh([a.name for a in asked], [a.rate for a in asked], color=_ACCENT, edgecolor=_INK)
-    axes.set_xlim(0, 100)
-    axes.set_xlabel("correct (%)", fontsize=8)
-    axes.set_title("success rate per answer", fontsize=9)
-    return _svg(figure)
+    height = 0.9 + 0.22 * max(1, len(asked))
+    margins = (0.25 + 0.07 * longest, 0.15, 0.5, 0.3)
+    axes, parts = _chart((4.2, height), margins, (0, 100), (len(asked) - 0.5, -0.5))
+    for n, answer in enumerate(asked):
+        _bar(parts, axes.x(0), axes.y(n - 0.4), axes.x(answer.rate), axes.y(n + 0.4), _ACCENT)
+        y = axes.y(n)
+        parts.append(
+            f'<path d="M{axes.left:.2f} {y:.2f}h-3.5" stroke="#000" stroke-width="0.8"/>'
+            f'<text x="{axes.left - 5:.2f}" y="{y + 3:.2f}" text-anchor="end">'
+            f"{escape(answer.name)}</text>"
+        )
+    _ticks_x(parts, axes, PERCENT_TICKS)
+    return _finish(parts, axes, "success rate per answer", "correct (%)", "")
 
 
 def variants_svg(stats: TaskStats) -> str:
-    """Bars of the mean score per variant, flagged ones in red."""
-    figure, axes = _figure(width=max(4.2, 0.35 * len(stats.variants) + 1.5))
-    labels = [v.variant for v in stats.variants]
-    colours = [_FLAG if v.flagged else _ACCENT for v in stats.variants]
-    axes.bar(labels, [v.mean for v in stats.variants], width=0.6, color=colours, edgecolor=_INK)
-    axes.set_xlim(-0.75, max(len(labels), 3) - 0.25)
+    """Bars of the mean score per variant, flagged ones in red, the task's mean dashed."""
+    width = max(4.2, 0.35 * len(stats.variants) + 1.5)
+    slots = max(len(stats.variants), 3)
+    axes, parts = _chart((width, 2.4), (0.5, 0.15, 0.5, 0.3), (-0.75, slots - 0.25), (0, 100))
+    for n, v in enumerate(stats.variants):
+        colour = _FLAG if v.flagged else _ACCENT
+        _bar(parts, axes.x(n - 0.3), axes.y(0), axes.x(n + 0.3), axes.y(v.mean), colour)
+    _ticks_x(parts, axes, [(float(n), v.variant) for n, v in enumerate(stats.variants)])
+    _ticks_y(parts, axes, PERCENT_TICKS)
     if stats.mean is not None:
-        axes.axhline(stats.mean, color=_INK, linestyle="--", linewidth=0.8)
-    axes.set_ylim(0, 100)
-    axes.set_xlabel("variant", fontsize=8)
-    axes.set_ylabel("mean score (%)", fontsize=8)
-    axes.set_title("mean score per variant (dashed: the task's mean)", fontsize=9)
-    return _svg(figure)
+        y = axes.y(stats.mean)
+        parts.append(
+            f'<path d="M{axes.left:.2f} {y:.2f}h{axes.width:.2f}" stroke="{_INK}" '
+            f'stroke-width="0.8" stroke-dasharray="3 2"/>'
+        )
+    title = "mean score per variant (dashed: the task's mean)"
+    return _finish(parts, axes, title, "variant", "mean score (%)")
 
 
 # --------------------------------------------------------------------------- page
