@@ -53,10 +53,10 @@ from dynagrade.grading.grade import (
 )
 from dynagrade.layout import (
     Entry,
+    Roster,
     display,
     owner_of,
     read_limited,
-    roster_names,
     safe_name,
     walk,
 )
@@ -192,7 +192,7 @@ class _Grader:
     assignments: dict[tuple[str, str], Assignment] = field(init=False)
     students: dict[str, list[Assignment]] = field(init=False)
     copies: CopyIndex | None = field(init=False, default=None)
-    names: dict[str, str] | None = field(init=False, default=None)
+    roster: Roster | None = field(init=False, default=None)
 
     def __post_init__(self) -> None:
         self.assignments = {(a.id, a.task): a for a in self.manifest.students}
@@ -269,9 +269,9 @@ class _Grader:
 
     def refused(self, file: str, reason: str, data: bytes | None) -> Grade:
         """A file that could not be read: say whose it is where its id or name tells."""
-        if self.names is None:
-            self.names = roster_names(self.manifest)
-        owner = owner_of(file, data, self.manifest, self.names)
+        if self.roster is None:
+            self.roster = Roster.of(self.manifest)
+        owner = owner_of(file, data, self.manifest, self.roster)
         known = owner.id in self.students
         assignment = self.assignments.get((owner.id or "", owner.task or ""))
         if known and owner.how:
@@ -615,7 +615,9 @@ def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
             )
         stray = [r for r in own if (r.id, r.task) not in grader.assignments]
         text = reports.feedback_markdown(
-            student_id, assignments[0].name, sections,
+            student_id,
+            assignments[0].name,
+            sections,
             stray=tuple(_feedback_file(r) for r in stray),
         )
         out[_unique_name(student_id, taken)] = text

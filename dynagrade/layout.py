@@ -133,31 +133,42 @@ class Owner:
     how: str  # "" when the file's own id and task lines said it
 
 
-def roster_names(manifest: Manifest) -> dict[str, str]:
-    """Map every name a file or folder may give a roster id by (the id, its file stems) to it."""
-    ids = {e.id for e in manifest.students}
-    by_name = {safe_name(i): i for i in ids} | {_template_name(i): i for i in ids}
-    return by_name | {i: i for i in ids}
+@dataclass(frozen=True)
+class Roster:
+    """The manifest's ids as a file may name them, and each id's tasks (built once a batch)."""
+
+    names: dict[str, str]
+    """Every name a file or folder may give a roster id by (the id, its file stems) -> the id."""
+    tasks: dict[str, list[str]]
+
+    @classmethod
+    def of(cls, manifest: Manifest) -> Roster:
+        ids = {e.id for e in manifest.students}
+        names = {safe_name(i): i for i in ids} | {_template_name(i): i for i in ids}
+        tasks: dict[str, list[str]] = {}
+        for e in manifest.students:
+            tasks.setdefault(e.id, []).append(e.task)
+        return cls(names | {i: i for i in ids}, tasks)
 
 
 def owner_of(
-    file: str, data: bytes | None, manifest: Manifest, names: dict[str, str] | None = None
+    file: str, data: bytes | None, manifest: Manifest, roster: Roster | None = None
 ) -> Owner:
     """Tell whose a file that cannot be read as a submission is (id and task), if anyone's.
 
     The file's own ``id:``/``task:`` lines count first (when only they are legible); else a
     roster id named by the file or a folder (``s05.yaml``, ``s05/8.2.yaml``) and a task named
-    by a folder or the file (``8.2/s05.yaml``), or the student's only task.  ``names``: the
-    manifest's :func:`roster_names`, computed once for a batch of files.
+    by a folder or the file (``8.2/s05.yaml``), or the student's only task.  ``roster``: the
+    manifest's :class:`Roster`, built once for a batch of files.
     """
+    roster = roster if roster is not None else Roster.of(manifest)
     fields = _field_lines(data)
     parts = file.split("/")
     stems = [*parts[:-1], _stem(parts[-1])]
     how: list[str] = []
     student = fields.get("id")
     if student is None:
-        by_name = names if names is not None else roster_names(manifest)
-        found = [by_name[p] for p in stems if p in by_name]
+        found = [roster.names[p] for p in stems if p in roster.names]
         if len(set(found)) == 1:
             student = found[0]
             how.append("id")
@@ -168,7 +179,7 @@ def owner_of(
             task = found[0]
             how.append("task")
         elif student is not None:
-            own = [e.task for e in manifest.students if e.id == student]
+            own = roster.tasks.get(student, [])
             if len(own) == 1:
                 task = own[0]
                 how.append("task")

@@ -287,20 +287,39 @@ class PreparedExpression:
 
 
 def prepare_expression(answer: ExpressionAnswer) -> PreparedExpression:
-    """Sample a key's expression over its domain (raise ValueError if it is not finite there)."""
-    names = frozenset({answer.variable, *answer.parameters})
-    reference = _reference(answer.expr, names, bool(answer.parameters))
-    low = answer.domain[0]
-    points = np.concatenate(([low], sample_points(answer.domain)))
-    env = {answer.variable: points, **sample_parameters(answer.parameters, len(points))}
+    """Sample a key's expression over its domain (raise ValueError if it is not finite there).
+
+    Cached: a class meets each key's expression once per student, and it is the same samples.
+    """
+    parameters = tuple(sorted(answer.parameters.items()))
+    return _prepare(
+        answer.name, answer.expr, answer.variable, answer.domain, parameters, answer.tolerance
+    )
+
+
+@lru_cache(maxsize=512)
+def _prepare(
+    name: str,
+    expr: str,
+    variable: str,
+    domain: tuple[float, float],
+    parameters: tuple[tuple[str, tuple[float, float]], ...],
+    tol: Tolerance,
+) -> PreparedExpression:
+    names = frozenset({variable, *dict(parameters)})
+    reference = _reference(expr, names, bool(parameters))
+    low = domain[0]
+    points = np.concatenate(([low], sample_points(domain)))
+    env = {variable: points, **sample_parameters(dict(parameters), len(points))}
+    for samples in env.values():
+        samples.setflags(write=False)  # shared by every comparison with this key
     # A constant (y = 3) evaluates to a scalar: spread it over the samples.
     ref_values = np.broadcast_to(reference.evaluate(env), points.shape)
     if not np.all(np.isfinite(ref_values)):
-        raise ValueError(f"reference of {answer.name!r} is not finite on {answer.domain}")
-    tol = answer.tolerance
+        raise ValueError(f"reference of {name!r} is not finite on {domain}")
     scale = float(np.max(np.abs(ref_values)))
-    is_path = answer.variable == "x" and not answer.parameters
-    span = answer.domain[1] - answer.domain[0]
+    is_path = variable == "x" and not parameters
+    span = domain[1] - domain[0]
     start = max(tol.abs, START_SHARE * tol.rel * max(scale, span)) if is_path else None
     return PreparedExpression(reference, names, points, env, ref_values, scale, start, is_path, tol)
 
@@ -397,7 +416,14 @@ def _is_blank(raw: object) -> bool:
 def _convert(value: float, source: str, target: str) -> float:
     if source == target or source in SYMBOLIC_BASES:
         return value
-    return float(ureg.Quantity(value, source).to(target).magnitude)
+    return value * _conversion(source, target)
+
+
+@lru_cache(maxsize=256)
+def _conversion(source: str, target: str) -> float:
+    """The factor from one key unit to another (cached: a class converts the same few pairs;
+    every unit of a key is multiplicative, no temperatures)."""
+    return float(ureg.Quantity(1.0, source).to(target).magnitude)
 
 
 def _shown_unit(answer: QuantityAnswer) -> str:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from functools import lru_cache
 
 from dynagrade.grading.compare import (
     SYMBOLIC_BASES,
@@ -227,25 +228,27 @@ def _matching_mistake(value: float, answer: QuantityAnswer, key: AnswerKey) -> s
             return mistake
     if answer.value == 0:
         return None
-    if answer.unit in SYMBOLIC_BASES:
-        return "sign-error" if within_tolerance(-value, answer.value, answer.tolerance) else None
-    unit = ureg.parse_units(answer.unit)
-    if unit.dimensionless:
-        is_angle = ureg.get_root_units(unit)[1] == ureg.radian
-        if not is_angle:
-            return (
-                "sign-error" if within_tolerance(-value, answer.value, answer.tolerance) else None
-            )
-        slips: tuple[tuple[str, float], ...] = (
-            ("sign-error", -1.0),
-            ("degrees-as-radians", 180 / math.pi),
-            ("degrees-as-radians", math.pi / 180),
-        )
-    else:
-        slips = _SLIPS
-        if str(unit.dimensionality) == "1 / [time]":
-            slips = (*slips, *_ANGULAR_SLIPS)
+    slips = _slips(answer.unit)
     for mistake, factor in slips:
         if within_tolerance(value, answer.value * factor, answer.tolerance):
             return mistake
     return None
+
+
+@lru_cache(maxsize=256)
+def _slips(unit_text: str) -> tuple[tuple[str, float], ...]:
+    """The slips a value in ``unit_text`` may carry (cached per unit: pint is slow to ask)."""
+    if unit_text in SYMBOLIC_BASES:
+        return (("sign-error", -1.0),)
+    unit = ureg.parse_units(unit_text)
+    if unit.dimensionless:
+        if ureg.get_root_units(unit)[1] != ureg.radian:
+            return (("sign-error", -1.0),)
+        return (
+            ("sign-error", -1.0),
+            ("degrees-as-radians", 180 / math.pi),
+            ("degrees-as-radians", math.pi / 180),
+        )
+    if str(unit.dimensionality) == "1 / [time]":
+        return (*_SLIPS, *_ANGULAR_SLIPS)
+    return _SLIPS

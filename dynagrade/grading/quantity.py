@@ -257,11 +257,13 @@ def _units(text: str) -> pint.Unit:
     return ureg.parse_units(text)
 
 
+@lru_cache(maxsize=512)
 def _needs_unit(unit: pint.Unit) -> bool:
     """Tell whether a bare number is incomplete: everything but a plain (non-angle) ratio."""
     return not unit.dimensionless or _is_angle(unit)
 
 
+@lru_cache(maxsize=512)
 def _is_angle(unit: pint.Unit) -> bool:
     return bool(unit.dimensionless) and ureg.get_root_units(unit)[1] == ureg.radian
 
