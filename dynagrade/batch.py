@@ -154,6 +154,8 @@ class BatchResult:
 
 def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
     """Map the submission's unknown answer names onto the key's, ignoring case if unambiguous."""
+    if all(name in key.answers for name in sub.answers):
+        return sub, Names()  # every name as on the sheet: the usual file
     expected = list(key.answers)
     given = dict(sub.answers)
     unknown = [n for n in given if n not in key.answers]
@@ -292,6 +294,8 @@ class _Grader:
 
 
 def _in_sheet_order(grade: Grade, assignment: Assignment) -> Grade:
+    if tuple(v.name for v in grade.verdicts) == assignment.answers:
+        return grade
     place = {name: n for n, name in enumerate(assignment.answers)}
     verdicts = sorted(grade.verdicts, key=lambda v: place.get(v.name, len(place)))
     return grade.model_copy(update={"verdicts": tuple(verdicts)})

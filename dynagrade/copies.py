@@ -33,15 +33,19 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from dynagrade.expr import Expr, ExprError
 from dynagrade.grading.compare import (
     BOUNDARY_SLACK,
+    SAMPLES,
     SYMBOLIC_BASES,
     PreparedExpression,
     expression_matches,
     measure_quantity,
     prepare_expression,
     read_expression,
+    sample_bounds,
     within_tolerance,
 )
 from dynagrade.grading.equations import compare_equations
@@ -129,6 +133,74 @@ class _Numbers:
 
 
 @dataclass
+class _Expressions:
+    """One answer name's distinct expressions over the task's keys, and one probe sample each.
+
+    A law passes only if it passes at every sample, so the probe (the same sample of every
+    key, evaluated for all keys in one call) rules most keys out before the full comparison.
+    """
+
+    entries: list[tuple[PreparedExpression, ExpressionAnswer, list[GroupId]]] = field(
+        default_factory=list
+    )
+    _probes: dict[frozenset[str], _Probe] = field(default_factory=dict)
+
+    def add(self, group: GroupId, answer: ExpressionAnswer) -> None:
+        for _, known, groups in self.entries:
+            if known == answer:
+                groups.append(group)
+                return
+        try:
+            self.entries.append((prepare_expression(answer), answer, [group]))
+        except (ValueError, ExprError):
+            return  # a key the grader cannot use either; grading reports it
+        self._probes.clear()
+
+    def passing(self, raw: object) -> list[tuple[PreparedExpression, list[GroupId]]]:
+        """The expressions (and their keys) that ``raw`` passes against."""
+        out = []
+        for probe in self._probe_sets().values():
+            student = _parse(self.entries[probe.entries[0]][1], raw)
+            if student is None:
+                continue
+            values = np.broadcast_to(student.evaluate(probe.env), probe.reference.shape)
+            close = np.isfinite(values) & (np.abs(values - probe.reference) <= probe.bound)
+            for n in np.flatnonzero(close):
+                prepared, _, groups = self.entries[probe.entries[n]]
+                if expression_matches(prepared, student):
+                    out.append((prepared, groups))
+        return out
+
+    def _probe_sets(self) -> dict[frozenset[str], _Probe]:
+        if not self._probes:
+            by_names: dict[frozenset[str], list[int]] = {}
+            for n, (prepared, _, _) in enumerate(self.entries):
+                by_names.setdefault(prepared.names, []).append(n)
+            for names, indices in by_names.items():
+                chosen = [self.entries[n][0] for n in indices]
+                env = {name: np.array([p.env[name][PROBE] for p in chosen]) for name in names}
+                reference = np.array([p.ref_values[PROBE] for p in chosen])
+                bound = np.array([
+                    sample_bounds(p.ref_values, p.tolerance, p.scale, p.start)[PROBE]
+                    for p in chosen
+                ])  # fmt: skip
+                self._probes[names] = _Probe(tuple(indices), env, reference, bound)
+        return self._probes
+
+
+@dataclass(frozen=True)
+class _Probe:
+    entries: tuple[int, ...]
+    env: dict[str, np.ndarray]
+    reference: np.ndarray
+    bound: np.ndarray
+
+
+PROBE = SAMPLES // 2
+"""The sample every key is probed at first (a midpoint of the domain, never a path's start)."""
+
+
+@dataclass
 class _TaskIndex:
     """One task's distinct keys and, per answer name, what a wrong answer is compared with."""
 
@@ -136,9 +208,7 @@ class _TaskIndex:
     keys: dict[GroupId, AnswerKey] = field(default_factory=dict)
     numbers: dict[tuple[str, str], _Numbers] = field(default_factory=dict)
     """(answer name, unit) -> sorted values."""
-    expressions: dict[str, list[tuple[PreparedExpression, ExpressionAnswer, list[GroupId]]]] = (
-        field(default_factory=dict)
-    )
+    expressions: dict[str, _Expressions] = field(default_factory=dict)
     """answer name -> each distinct expression with the keys that carry it."""
     equations: dict[str, list[tuple[EquationsAnswer, list[GroupId]]]] = field(default_factory=dict)
 
@@ -148,16 +218,7 @@ class _TaskIndex:
             if isinstance(answer, QuantityAnswer):
                 self.numbers.setdefault((name, answer.unit), _Numbers()).add(group, answer)
             elif isinstance(answer, ExpressionAnswer):
-                same = self.expressions.setdefault(name, [])
-                for _, known, groups in same:
-                    if known == answer:
-                        groups.append(group)
-                        break
-                else:
-                    try:
-                        same.append((prepare_expression(answer), answer, [group]))
-                    except (ValueError, ExprError):
-                        continue  # a key the grader cannot use either; grading reports it
+                self.expressions.setdefault(name, _Expressions()).add(group, answer)
             else:
                 systems = self.equations.setdefault(name, [])
                 for known_system, groups in systems:
@@ -253,18 +314,13 @@ class CopyIndex:
         return out
 
     def _expressions(self, task: _TaskIndex, own: ExpressionAnswer, raw: object) -> set[GroupId]:
-        parsed: dict[frozenset[str], Expr | None] = {}
+        index = task.expressions.get(own.name)
         try:
             mine = prepare_expression(own)
         except (ValueError, ExprError):
             return set()
         out: set[GroupId] = set()
-        for prepared, other, groups in task.expressions.get(own.name, []):
-            if prepared.names not in parsed:
-                parsed[prepared.names] = _parse(other, raw)
-            student = parsed[prepared.names]
-            if student is None or not expression_matches(prepared, student):
-                continue
+        for prepared, groups in index.passing(raw) if index else ():
             if prepared.names == mine.names and expression_matches(mine, prepared.reference):
                 continue  # the other key's law passes as this student's own: no evidence
             out.update(groups)

@@ -15,7 +15,13 @@ import pytest
 from dynagrade.batch import BatchResult, grade_file, grade_folder
 from dynagrade.copies import CopyIndex, CopyMatch
 from dynagrade.manifest import Assignment, Manifest
-from dynagrade.models import AnswerKey, ExpressionAnswer, QuantityAnswer, Tolerance
+from dynagrade.models import (
+    AnswerKey,
+    EquationsAnswer,
+    ExpressionAnswer,
+    QuantityAnswer,
+    Tolerance,
+)
 
 # Task 8.1, variants 1-6: tau (s), h (m) and the path y(x) = A x^2 on 0..2 m.
 TAU = {1: 1.3, 2: 1.6, 3: 1.9, 4: 2.2, 5: 2.5, 6: 2.8}
@@ -38,8 +44,14 @@ def _key81(v: int) -> AnswerKey:
             name="y", label="y(x)", expr=f"{A[v]}*x^2", variable="x", unit="m", domain=(0, 2)
         ),
     }
-    return AnswerKey(task="8.1", variant=str(v), scene_hash=f"s{v}", method="test",
-                     answers=answers, mistakes={"g=10": G10.get(v, {})})  # fmt: skip
+    return AnswerKey(
+        task="8.1",
+        variant=str(v),
+        scene_hash=f"s{v}",
+        method="test",
+        answers=answers,
+        mistakes={"g=10": G10.get(v, {})},
+    )
 
 
 def _key83(v: int) -> AnswerKey:
@@ -47,14 +59,22 @@ def _key83(v: int) -> AnswerKey:
     answer = QuantityAnswer(
         name="P", label="P", value=P[v], unit="N", display_unit="N", tolerance=tol
     )
-    return AnswerKey(task="8.3", variant=str(v), scene_hash=f"p{v}", method="test",
-                     answers={"P": answer})  # fmt: skip
+    return AnswerKey(
+        task="8.3", variant=str(v), scene_hash=f"p{v}", method="test", answers={"P": answer}
+    )
 
 
 def _manifest() -> Manifest:
     students = [
-        Assignment(id=sid, name=f"Student {sid}", task=task, variant=str(v), sheet=f"{sid}.md",
-                   answer_template=f"{sid}.yaml", answers=names)  # fmt: skip
+        Assignment(
+            id=sid,
+            name=f"Student {sid}",
+            task=task,
+            variant=str(v),
+            sheet=f"{sid}.md",
+            answer_template=f"{sid}.yaml",
+            answers=names,
+        )
         for task, variants, names in (
             ("8.1", VARIANTS_81, ("tau", "h", "y")),
             ("8.3", VARIANTS_83, ("P",)),
@@ -62,8 +82,9 @@ def _manifest() -> Manifest:
         for sid, v in variants.items()
     ]
     keys = {f"8.1/{v}": _key81(v) for v in TAU} | {f"8.3/{v}": _key83(v) for v in P}
-    return Manifest(dynagrade="test", seed=1, tasks=("8.1", "8.3"), students=tuple(students),
-                    keys=keys)  # fmt: skip
+    return Manifest(
+        dynagrade="test", seed=1, tasks=("8.1", "8.3"), students=tuple(students), keys=keys
+    )
 
 
 def _right81(v: int) -> dict[str, str]:
@@ -78,8 +99,13 @@ CASES = [
     # one coincident number is weak evidence: not reported
     ("s3-81.yaml", "s3", "8.1", {**_right81(3), "tau": f"{TAU[4]} s"}, []),
     # two answers of variant 6, held by s6 and s7: both named, 2 of 3 said
-    ("s4-81.yaml", "s4", "8.1", {**_right81(4), "tau": f"{TAU[6]} s", "h": f"{H[6]} m"},
-     [("6", ("s6", "s7"), ("tau", "h"))]),  # fmt: skip
+    (
+        "s4-81.yaml",
+        "s4",
+        "8.1",
+        {**_right81(4), "tau": f"{TAU[6]} s", "h": f"{H[6]} m"},
+        [("6", ("s6", "s7"), ("tau", "h"))],
+    ),
     # tau is explained by the student's own g = 10 mistake: only h is left, one answer
     ("s5-81.yaml", "s5", "8.1", {**_right81(5), "tau": f"{TAU[1]} s", "h": f"{H[1]} m"}, []),
     # all right, and wrong values that match no key
@@ -180,8 +206,9 @@ def test_the_instructor_reports(graded: tuple[Path, Path, BatchResult]) -> None:
     assert len(lines) == 4
     assert any(line.startswith("- s1 (") and "s2's variant 2" in line for line in lines)
     assert any(line.startswith("- s2 (") and "s1's variant 1" in line for line in lines)
-    assert any(line.startswith("- s5 (") and "task 8.3" in line and "P (1 of 1" in line
-               for line in lines)  # fmt: skip
+    assert any(
+        line.startswith("- s5 (") and "task 8.3" in line and "P (1 of 1" in line for line in lines
+    )
     html = (out / "report.html").read_text(encoding="utf-8")
     table = html.split('id="copies-8.1"')[1].split("</table>")[0]
     assert table.count("<tr data-row=") == 3
@@ -211,13 +238,139 @@ def test_students_are_grouped_by_key() -> None:
 @pytest.mark.parametrize(
     ("match", "said"),
     [
-        (CopyMatch("2", ("s2",), ("tau", "h"), 3),
-         "tau, h (2 of 3 answers) match the key of s2's variant 2"),
-        (CopyMatch("6", ("s6", "s7"), ("P",), 1),
-         "P (1 of 1 answers) match the key of variant 6 (s6, s7)"),
-        (CopyMatch("6", ("a", "b", "c", "d", "e"), ("x", "y"), 2),
-         "x, y (2 of 2 answers) match the key of variant 6 (a, b, c and 2 others)"),
+        (
+            CopyMatch("2", ("s2",), ("tau", "h"), 3),
+            "tau, h (2 of 3 answers) match the key of s2's variant 2",
+        ),
+        (
+            CopyMatch("6", ("s6", "s7"), ("P",), 1),
+            "P (1 of 1 answers) match the key of variant 6 (s6, s7)",
+        ),
+        (
+            CopyMatch("6", ("a", "b", "c", "d", "e"), ("x", "y"), 2),
+            "x, y (2 of 2 answers) match the key of variant 6 (a, b, c and 2 others)",
+        ),
     ],
-)  # fmt: skip
+)
 def test_describe(match: CopyMatch, said: str) -> None:
     assert match.describe() == said
+
+
+def _fresh_manifest(students: int) -> Manifest:
+    """A class in which every student has a key of their own (as fresh data sets give)."""
+    keys = {}
+    entries = []
+    for n in range(students):
+        a = 0.5 + 0.003 * n  # within 1 % of each other only for neighbours
+        answers = {
+            "tau": QuantityAnswer(
+                name="tau",
+                label="τ",
+                value=1 + 0.01 * n,
+                unit="s",
+                display_unit="s",
+                tolerance=Tolerance(rel=0.001),
+            ),
+            "y": ExpressionAnswer(
+                name="y",
+                label="y(x)",
+                expr=f"{a}*x^2",
+                variable="x",
+                unit="m",
+                domain=(0, 1 + 0.001 * n),
+                tolerance=Tolerance(rel=0.001),
+            ),
+        }
+        keys[f"8.1/{n + 1}"] = AnswerKey(
+            task="8.1", variant=str(n + 1), scene_hash=f"f{n}", method="test", answers=answers
+        )
+        entries.append(
+            Assignment(
+                id=f"f{n}",
+                name=f"F {n}",
+                task="8.1",
+                variant=str(n + 1),
+                sheet="-",
+                answer_template="-",
+                answers=("tau", "y"),
+            )
+        )
+    return Manifest(dynagrade="test", seed=1, tasks=("8.1",), students=tuple(entries), keys=keys)
+
+
+def test_a_key_per_student_costs_a_few_full_comparisons(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import dynagrade.copies as copies
+
+    manifest = _fresh_manifest(300)
+    full = []
+    real = copies.expression_matches
+    monkeypatch.setattr(copies, "expression_matches", lambda p, s: full.append(p) or real(p, s))
+    folder = tmp_path / "in"
+    folder.mkdir()
+    key = manifest.keys["8.1/201"]
+    copied = {"tau": f"{key.answers['tau'].value} s", "y": key.answers["y"].expr}  # type: ignore[union-attr]
+    lines = ['id: "f7"', 'task: "8.1"', "variant: 8", "answers:"]
+    text = "\n".join([*lines, *(f'  {n}: "{v}"' for n, v in copied.items())]) + "\n"
+    (folder / "f7.yaml").write_text(text, encoding="utf-8")
+    result = grade_folder(folder, manifest, tmp_path / "out")
+    [match] = result.row_for("f7.yaml").copies
+    assert (match.variant, match.students, match.answers) == ("201", ("f200",), ("tau", "y"))
+    # the probe leaves the copied key and its neighbours, not 300 full comparisons
+    assert 1 <= len(full) <= 6
+
+
+def _spring(v: int, equation: str) -> AnswerKey:
+    answer = EquationsAnswer(
+        name="eq",
+        label="x''",
+        equations=(equation,),
+        coordinates=("x",),
+        parameters={"m": (1, 2)},
+        state_ranges={"x": (-0.1, 0.1), "x'": (-1, 1)},
+    )
+    return AnswerKey(
+        task="8.5", variant=str(v), scene_hash=f"e{v}", method="test", answers={"eq": answer}
+    )
+
+
+@pytest.mark.parametrize(
+    ("student", "written", "expected"),
+    [
+        (1, "m*x'' + 30*x = 0", [("2", ("e2",))]),  # variant 2's system
+        (1, "x'' = -30*x/m", [("2", ("e2",))]),  # the same, solved for x''
+        (2, "m*x'' + 10*x = 0", [("1", ("e1",)), ("3", ("e3",))]),  # one system, two keys
+        (1, "m*x'' + 70*x = 0", []),  # no key's system
+    ],
+)
+def test_equations_match_by_the_accelerations_they_imply(
+    tmp_path: Path, student: int, written: str, expected: list[tuple[str, tuple[str, ...]]]
+) -> None:
+    systems = {1: "m*x'' + 10*x = 0", 2: "m*x'' + 30*x = 0", 3: "2*m*x'' + 20*x = 0"}
+    manifest = Manifest(
+        dynagrade="test",
+        seed=1,
+        tasks=("8.5",),
+        keys={f"8.5/{v}": _spring(v, e) for v, e in systems.items()},
+        students=tuple(
+            Assignment(
+                id=f"e{v}",
+                name=f"E {v}",
+                task="8.5",
+                variant=str(v),
+                sheet="-",
+                answer_template="-",
+                answers=("eq",),
+            )
+            for v in systems
+        ),
+    )
+    folder = tmp_path / "in"
+    folder.mkdir()
+    lines = [f'id: "e{student}"', 'task: "8.5"', f"variant: {student}", "answers:"]
+    text = "\n".join([*lines, f'  eq: "{written}"']) + "\n"
+    (folder / "e.yaml").write_text(text, encoding="utf-8")
+    row = grade_folder(folder, manifest, tmp_path / "out").row_for("e.yaml")
+    assert row.grade is not None and row.grade.verdicts[0].status == "wrong"
+    assert [(m.variant, m.students) for m in row.copies] == expected

@@ -357,11 +357,18 @@ def _off(
     ``start``: the tight absolute bound at the start of a path, or None to treat index 0 like
     every other sample.
     """
+    return np.abs(values - ref_values) > sample_bounds(ref_values, tol, scale, start)
+
+
+def sample_bounds(
+    ref_values: np.ndarray, tol: Tolerance, scale: float, start: float | None
+) -> np.ndarray:
+    """Return how far a sampled expression may miss each reference value (see :func:`_off`)."""
     floor = max(tol.abs, tol.rel * scale)
     bound = np.maximum(tol.rel * np.abs(ref_values), floor) * (1.0 + BOUNDARY_SLACK)
     if start is not None:
         bound[0] = start * (1.0 + BOUNDARY_SLACK)
-    return np.abs(values - ref_values) > bound
+    return bound
 
 
 def _law_hint(mistake: str) -> str:

@@ -185,6 +185,8 @@ def match_answer_names(
     submitted name equals it exactly, exactly one submitted name folds to it, and no other key
     name folds the same way (``T`` and ``t`` in one key are never guessed).
     """
+    if all(name in submitted for name in expected):
+        return {}, []  # every name as the key writes it: nothing to match
     folded_keys: dict[str, list[str]] = {}
     for name in expected:
         folded_keys.setdefault(name.casefold(), []).append(name)

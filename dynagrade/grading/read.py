@@ -210,9 +210,9 @@ def _check_tree(root: yaml.Node, source: str) -> None:
     """Refuse aliases (a node reached twice: the billion-laughs bomb), deep nesting and a key
     given twice in one mapping (YAML would keep one of them silently)."""
     seen: set[int] = set()
-    stack: list[tuple[yaml.Node, int, str]] = [(root, 1, "")]
+    stack: list[tuple[yaml.Node, int]] = [(root, 1)]
     while stack:
-        node, depth, path = stack.pop()
+        node, depth = stack.pop()
         if id(node) in seen:
             raise SubmissionRejected(
                 f"{source}: YAML anchors and aliases (& and *) are not allowed"
@@ -220,20 +220,19 @@ def _check_tree(root: yaml.Node, source: str) -> None:
         seen.add(id(node))
         if isinstance(node, yaml.MappingNode):
             keys: set[str] = set()
-            children = []
             for key, value in node.value:
                 if isinstance(key, yaml.ScalarNode):
                     if key.value in keys:
                         where = f" at line {key.start_mark.line + 1}" if key.start_mark else ""
                         raise SubmissionRejected(
-                            f"{source}: key {path + key.value!r} is given twice{where}; "
-                            "keep only the one you mean"
+                            f"{source}: key {_path_to(root, node) + key.value!r} is given "
+                            f"twice{where}; keep only the one you mean"
                         )
                     keys.add(key.value)
-                    children.append((value, f"{path}{key.value}."))
-                children.append((key, path))
+                    stack.append((value, depth + 1))
+                stack.append((key, depth + 1))
         elif isinstance(node, yaml.SequenceNode):
-            children = [(child, path) for child in node.value]
+            stack.extend((child, depth + 1) for child in node.value)
         else:
             if _SURROGATE.search(node.value):
                 raise SubmissionRejected(
@@ -242,7 +241,22 @@ def _check_tree(root: yaml.Node, source: str) -> None:
             continue
         if depth > MAX_YAML_DEPTH:
             raise SubmissionRejected(f"{source}: YAML nested too deeply")
-        stack.extend((child, depth + 1, where) for child, where in children)
+
+
+def _path_to(root: yaml.Node, target: yaml.Node) -> str:
+    """The dotted keys leading to ``target`` (``answers.``), for a message (found only then)."""
+    stack: list[tuple[yaml.Node, str]] = [(root, "")]
+    while stack:
+        node, path = stack.pop()
+        if node is target:
+            return path
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    stack.append((value, f"{path}{key.value}."))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((child, path) for child in node.value)
+    return ""
 
 
 def _keys() -> str:
