@@ -13,21 +13,24 @@ the last by path); the others are still graded, shown in their own rows with sta
 Answer names are matched as written, else ignoring case where exactly one name of the sheet
 fits (the feedback says so); an unknown name close to one of the sheet's gets "did you mean".
 
-Outputs in ``out`` (each written atomically, the course gradebook last, so a crash leaves every
-file either the old one or the new one, never half of one)::
+Outputs in ``out`` (the ``feedback/`` folder exchanged for a complete new one in one step, then
+each other file written atomically, the course gradebook last, so a crash leaves every file
+either the old one or the new one, never half of one)::
 
     feedback/<id>.md         every student with a file whose id can be read: per task the
                              verdicts, or why the file was refused and their own template
     grades.json              every row with the full Grade records
     summary.md               counts, mean score, per-answer rates, named mistakes, rejected files
     report.html              the class report with plots (dynagrade.report_html)
-    gradebook-<task>.csv     a row per student of the task: per answer what they wrote, verdict, points
+    gradebook-<task>.csv     a row per student of the task: per answer what they wrote, verdict,
+                             points; the other students' keys wrong answers match (copy check)
     moodle.csv               Moodle's grade import: id number, email, a percentage per task
     gradebook.csv            a row per student: score, max and percent per task, the total
 
 The outputs hold no timestamps and no absolute paths: the same inputs give byte-identical files.
-Stale ``feedback/*.md`` files of an earlier run are removed, so that the folder always
-describes the latest run only.
+Stale ``feedback/*.md`` files of an earlier run are gone with the old folder, so that it always
+describes the latest run only.  Copy detection (:mod:`dynagrade.copies`) is for the instructor:
+the gradebook, ``summary.md`` and ``report.html`` show it, feedback and scores never do.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ import difflib
 import itertools
 import json
 import os
+import shutil
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -127,8 +131,8 @@ class BatchResult:
     ``rows``: one per assignment (manifest order), then every file row that counts for none.
     ``files``: one row per file and task it carries, sorted by relative path.
     ``counts``: rows by status over the files plus the missing assignments.
-    ``written``: the output files, in the order written (a file that already held exactly the
-    new text is left alone but listed).
+    ``written``: the output files, in the order written (a file outside ``feedback/`` that
+    already held exactly the new text is left alone but listed).
     """
 
     rows: tuple[Row, ...]
@@ -480,14 +484,9 @@ def _write_outputs(
 
     manifest = grader.manifest
     written: list[Path] = []
-    feedback_dir = out / "feedback"
-    feedback_dir.mkdir(parents=True, exist_ok=True)
     feedback = _feedback(grader, accounting)
-    for name, text in feedback.items():
-        path = feedback_dir / name
-        _write_if_changed(path, text)
-        written.append(path)
-    _remove_stale(feedback_dir, set(feedback))
+    _commit_feedback(out / "feedback", feedback)
+    written += [out / "feedback" / name for name in feedback]
     dialect = gradebook.EXCEL if excel else gradebook.PLAIN
     summary_rows = [
         reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade, r.task) for r in accounting
@@ -670,13 +669,68 @@ def _unique_name(student_id: str, taken: set[str]) -> str:
     return name
 
 
-def _remove_stale(feedback_dir: Path, keep: set[str]) -> None:
-    """Remove feedback files of an earlier run that this run did not write."""
-    if not feedback_dir.is_dir():
-        return
-    for item in feedback_dir.iterdir():
-        if item.suffix == ".md" and item.name not in keep and item.is_file():
-            item.unlink(missing_ok=True)
+def _commit_feedback(feedback_dir: Path, feedback: Mapping[str, str]) -> None:
+    """Replace ``feedback/`` by a folder of exactly this run's files, in one step.
+
+    The files are written into a fresh folder beside it, then the two folders are exchanged
+    atomically (``renameat2``), so a reader sees the old feedback or the new, never a mix, and
+    feedback of an earlier run that this run did not write is gone with the old folder.  Files
+    that are not feedback (anything but ``*.md``) are moved into the new folder first: nothing
+    of the instructor's is lost.  One folder rename costs less than a rename per file.
+    """
+    parent = feedback_dir.parent
+    parent.mkdir(parents=True, exist_ok=True)
+    staging = parent / f".{feedback_dir.name}.{os.getpid()}.tmp"
+    if staging.exists():  # a leftover of a crashed run with the same pid
+        shutil.rmtree(staging)
+    staging.mkdir()
+    try:
+        for name, text in feedback.items():
+            # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
+            fd = os.open(staging / name, _NEW_FILE_FLAGS, 0o666)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(_printable(text).encode("utf-8"))
+        if not feedback_dir.is_dir():
+            os.replace(staging, feedback_dir)
+            return
+        for item in feedback_dir.iterdir():
+            if not (item.suffix == ".md" and item.is_file()) and item.name not in feedback:
+                os.replace(item, staging / item.name)
+        _exchange(staging, feedback_dir)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    shutil.rmtree(staging)  # now the old feedback
+
+
+_NEW_FILE_FLAGS = (
+    os.O_WRONLY
+    | os.O_CREAT
+    | os.O_EXCL
+    | getattr(os, "O_NOFOLLOW", 0)
+    | getattr(os, "O_CLOEXEC", 0)
+)
+
+
+def _exchange(a: Path, b: Path) -> None:
+    """Swap two folders atomically (Linux ``renameat2(RENAME_EXCHANGE)``); elsewhere, or on a
+    file system without it, by two renames (the old folder is kept until the new one is in)."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        renameat2 = None
+    if renameat2 is not None:
+        at_cwd, exchange = -100, 2
+        if renameat2(at_cwd, os.fsencode(a), at_cwd, os.fsencode(b), exchange) == 0:
+            return
+    aside = b.with_name(f".{b.name}.{os.getpid()}.old")
+    os.replace(b, aside)
+    os.replace(a, b)
+    os.replace(aside, a)
 
 
 # --------------------------------------------------------------------------- helpers

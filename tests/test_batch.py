@@ -578,3 +578,19 @@ def test_one_file_may_carry_several_tasks(tmp_path: Path) -> None:
     result = grade_folder(tmp_path / "in", _manifest(), tmp_path / "out")
     assert result.row_for("all.yaml", "8.1").status == "graded"
     assert "not assigned to s1" in result.row_for("all.yaml", "8.2").reason
+
+
+def test_feedback_folder_is_replaced_whole_and_keeps_other_files(tmp_path: Path) -> None:
+    folder = _make_folder(tmp_path)
+    out = tmp_path / "out"
+    grade_folder(folder, _manifest(), out)
+    first = {p.name: p.read_bytes() for p in (out / "feedback").iterdir()}
+    (out / "feedback" / "notes.txt").write_text("the instructor's own note", encoding="utf-8")
+    (out / "feedback" / "old").mkdir()
+    (out / "feedback" / "gone.md").write_text("an earlier run's feedback", encoding="utf-8")
+    grade_folder(folder, _manifest(), out)
+    again = {p.name: p for p in (out / "feedback").iterdir()}
+    assert set(again) == set(first) | {"notes.txt", "old"}  # gone.md went with the old folder
+    assert (out / "feedback" / "notes.txt").read_text("utf-8") == "the instructor's own note"
+    assert all(again[name].read_bytes() == data for name, data in first.items())
+    assert sorted(p.name for p in out.iterdir() if p.name.startswith(".")) == []  # no leftovers
