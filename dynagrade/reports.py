@@ -259,7 +259,8 @@ def summary_markdown(
     ``rows`` are the accounting rows: one per file and task, then one per missing task of a
     student (so every count adds up).  ``answer_names`` maps each task to its answer names in
     the sheets' order.  Score statistics use the rows whose status is ``graded``: a duplicate
-    that does not count is left out.
+    that does not count is left out.  ``copies``: the counted files whose wrong answers match
+    another student's key (:mod:`dynagrade.copies`), listed for the instructor.
     """
     files = [row for row in rows if row.file is not None]
     counts = Counter(row.status for row in rows)

@@ -1297,18 +1297,27 @@ def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, f
     prof.runcall(grade_folder, folder, manifest, scratch / "profiled")
     stats = pstats.Stats(prof)
     parts = {
-        "read + parse (decode, libyaml, node limits, records)": ("read_submission_with_notes",),
-        "compare numbers (pint units, tolerance)": ("compare_quantity",),
-        "compare expressions (safe parser, 64 samples)": ("compare_expression",),
-        "name mistakes": ("name_mistake",),
-        "feedback, gradebook, summary (render, atomic writes)": ("_write_outputs",),
-        "walk the folder, read bytes with limits": ("_walk", "_read_limited"),
-    }
+        "walk the folder, read bytes with limits": (("layout.py", "walk"), ("layout.py", "read_limited")),
+        "read + parse (decode, libyaml, node limits, records)": (("read.py", "read_submissions_with_notes"),),
+        "compare numbers (pint units, tolerance)": (("compare.py", "compare_quantity"),),
+        "compare expressions (safe parser, 64 samples)": (("compare.py", "compare_expression"),),
+        "name mistakes": (("grade.py", "name_mistake"),),
+        "copy detection (other students' keys)": (("copies.py", "matches"),),
+        "all outputs": (("batch.py", "_write_outputs"),),
+        "  feedback texts (render)": (("batch.py", "_feedback"),),
+        "  feedback folder (write, one exchange)": (("batch.py", "_commit_feedback"),),
+        "  report.html": (("report_html.py", "render"),),
+        "  gradebooks, grades.json, summary.md (atomic writes)": (("batch.py", "_write_if_changed"),),
+    }  # fmt: skip
     out = []
     total = max(v[3] for v in stats.stats.values())  # type: ignore[attr-defined]
     out.append(("grade_folder (total)", total))
     for label, names in parts.items():
-        cum = sum(v[3] for (_, _, fn), v in stats.stats.items() if fn in names)  # type: ignore[attr-defined]
+        cum = sum(
+            v[3]
+            for (path, _, fn), v in stats.stats.items()  # type: ignore[attr-defined]
+            if any(path.endswith(f"/{where}") and name == fn for where, name in names)
+        )
         out.append((label, cum))
     return out
 

@@ -16,6 +16,7 @@ from dynagrade.batch import BatchResult, grade_file, grade_folder
 from dynagrade.copies import CopyIndex, CopyMatch
 from dynagrade.manifest import Assignment, Manifest
 from dynagrade.models import (
+    Answer,
     AnswerKey,
     EquationsAnswer,
     ExpressionAnswer,
@@ -37,7 +38,7 @@ VARIANTS_83 = {"s1": 1, "s2": 2, "s3": 3, "s4": 4, "s5": 5, "s6": 6}
 
 
 def _key81(v: int) -> AnswerKey:
-    answers = {
+    answers: dict[str, Answer] = {
         "tau": QuantityAnswer(name="tau", label="τ", value=TAU[v], unit="s", display_unit="s"),
         "h": QuantityAnswer(name="h", label="h", value=H[v], unit="m", display_unit="m"),
         "y": ExpressionAnswer(
@@ -262,7 +263,7 @@ def _fresh_manifest(students: int) -> Manifest:
     entries = []
     for n in range(students):
         a = 0.5 + 0.003 * n  # within 1 % of each other only for neighbours
-        answers = {
+        answers: dict[str, Answer] = {
             "tau": QuantityAnswer(
                 name="tau",
                 label="τ",
@@ -304,9 +305,14 @@ def test_a_key_per_student_costs_a_few_full_comparisons(
     import dynagrade.copies as copies
 
     manifest = _fresh_manifest(300)
-    full = []
+    full: list[object] = []
     real = copies.expression_matches
-    monkeypatch.setattr(copies, "expression_matches", lambda p, s: full.append(p) or real(p, s))
+
+    def counted(prepared: copies.PreparedExpression, student: object) -> bool:
+        full.append(prepared)
+        return real(prepared, student)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(copies, "expression_matches", counted)
     folder = tmp_path / "in"
     folder.mkdir()
     key = manifest.keys["8.1/201"]
