@@ -15,6 +15,7 @@ import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from dynagrade.models import Grade, Verdict
@@ -33,18 +34,37 @@ _MD_SPECIAL = re.compile(r"([\\`*_\[\]|#~])")
 
 def md(text: object) -> str:
     """Escape text for inline Markdown: one line, HTML specials as entities, emphasis escaped."""
-    out = " ".join(str(text).split())  # newlines and tabs would break the list structure
+    text = str(text)
+    return _md_cached(text) if len(text) <= CACHED_TEXT else _md(text)
+
+
+CACHED_TEXT = 300
+"""Texts up to this length are escaped once per batch (labels, messages and names repeat over
+a class's feedback); longer, untrusted ones are not kept."""
+
+
+def _md(text: str) -> str:
+    out = " ".join(text.split())  # newlines and tabs would break the list structure
     out = out.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     return _MD_SPECIAL.sub(r"\\\1", out)
 
 
 def code(text: object) -> str:
     """Show text as an inline code span (one line) whose fence beats any backtick run in it."""
-    out = " ".join(str(text).split())
+    text = str(text)
+    return _code_cached(text) if len(text) <= CACHED_TEXT else _code(text)
+
+
+def _code(text: str) -> str:
+    out = " ".join(text.split())
     longest = max((len(m) for m in re.findall(r"`+", out)), default=0)
     fence = "`" * (longest + 1)
     pad = " " if out.startswith("`") or out.endswith("`") or not out else ""
     return f"{fence}{pad}{out}{pad}{fence}"
+
+
+_md_cached = lru_cache(maxsize=4096)(_md)
+_code_cached = lru_cache(maxsize=4096)(_code)
 
 
 def number(value: float) -> str:
