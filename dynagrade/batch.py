@@ -48,7 +48,7 @@ from types import MappingProxyType
 from typing import Literal
 
 from dynagrade import gradebook, reports
-from dynagrade.copies import CopyIndex, CopyMatch
+from dynagrade.copies import CopyCheckFailed, CopyIndex, Finding
 from dynagrade.grading.grade import (
     SubmissionRejected,
     grade_submission,
@@ -119,7 +119,7 @@ class Row:
     roster: bool
     names: Names = Names()
     modified: int = 0
-    copies: tuple[CopyMatch, ...] = ()
+    copies: tuple[Finding, ...] = ()
     """Other students' keys this file's wrong answers match (:mod:`dynagrade.copies`): for the
     instructor's gradebook and reports only, never for feedback or the score."""
 
@@ -185,7 +185,7 @@ def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
     return sub.model_copy(update={"answers": answers}), names
 
 
-_Graded = tuple[Grade, Names, tuple[CopyMatch, ...]]
+_Graded = tuple[Grade, Names, tuple[Finding, ...]]
 """One task of a file: its grade, how its answer names were matched, the copy matches."""
 
 
@@ -262,7 +262,7 @@ class _Grader:
 
     def _copies(
         self, assignment: Assignment, key: AnswerKey, grade: Grade, sub: Submission
-    ) -> tuple[CopyMatch, ...]:
+    ) -> tuple[Finding, ...]:
         """The other keys this file's wrong answers match; () when not asked or nothing wrong."""
         if self.copies is None or not any(v.status == "wrong" for v in grade.verdicts):
             return ()
@@ -270,8 +270,8 @@ class _Grader:
         answers = {name: sub.answers.get(lookup.get(name, name)) for name in key.answers}
         try:
             return self.copies.matches(assignment, key, grade, answers)
-        except Exception:  # copy detection is advice: a bug in it must never cost a grade
-            return ()
+        except Exception as error:  # advice: a bug in it must never cost a grade, nor hide
+            return (CopyCheckFailed(f"{type(error).__name__}: {error}"),)
 
     def refused(self, file: str, reason: str, data: bytes | None) -> Grade:
         """A file that could not be read: say whose it is where its id or name tells."""

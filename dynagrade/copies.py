@@ -2,7 +2,8 @@
 
 For the instructor only: a match is shown in ``gradebook-<task>.csv`` (the ``copy check``
 column), ``summary.md`` and ``report.html``; it never reaches a student's feedback and never
-changes a grade.
+changes a grade.  Should the check itself fail on a file (a bug), that is said in its place
+(:class:`CopyCheckFailed`) and the grade stands.
 
 The rule (a coincidence must not accuse anyone):
 
@@ -96,6 +97,21 @@ class CopyMatch:
         if more > 0:
             shown += f" and {more} other{'s' if more != 1 else ''}"
         return f"{said} the key of variant {self.variant} ({shown})"
+
+
+@dataclass(frozen=True)
+class CopyCheckFailed:
+    """Copy detection could not check a file (a bug in it): the instructor is told, the grade
+    stands as graded."""
+
+    error: str
+
+    def describe(self) -> str:
+        return f"copy check failed (internal error: {self.error}); please report it"
+
+
+Finding = CopyMatch | CopyCheckFailed
+"""What the instructor is told about one file: a match, or that the check failed."""
 
 
 @dataclass

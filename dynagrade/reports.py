@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 from dynagrade.models import Grade, Verdict
 
 if TYPE_CHECKING:
-    from dynagrade.copies import CopyMatch
+    from dynagrade.copies import Finding
 
 ROW_STATUSES = ("graded", "rejected", "duplicate", "missing")
 VERDICT_STATUSES = ("correct", "wrong", "invalid", "missing")
@@ -255,7 +255,7 @@ class CopyLine:
     name: str
     variant: str
     file: str
-    matches: tuple[CopyMatch, ...]
+    matches: tuple[Finding, ...]
 
 
 COPY_RULE = (

@@ -380,3 +380,23 @@ def test_equations_match_by_the_accelerations_they_imply(
     row = grade_folder(folder, manifest, tmp_path / "out").row_for("e.yaml")
     assert row.grade is not None and row.grade.verdicts[0].status == "wrong"
     assert [(m.variant, m.students) for m in row.copies] == expected
+
+
+def test_a_failing_check_is_said_and_the_grade_stands(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def broken(*args: object) -> tuple[CopyMatch, ...]:
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(CopyIndex, "matches", broken)
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "s1.yaml").write_text(_text("s1", "8.1", _right81(2)), encoding="utf-8")
+    result = grade_folder(folder, _manifest(), tmp_path / "out")
+    assert result.row_for("s1.yaml").grade == grade_file(
+        folder / "s1.yaml", _manifest(), file="s1.yaml"
+    )
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "out" / "gradebook-8.1.csv").read_text())))
+    said = {r["id"]: r["copy check"] for r in rows}["s1"]
+    assert said == "copy check failed (internal error: RuntimeError: boom); please report it"
+    assert "boom" not in (tmp_path / "out" / "feedback" / "s1.md").read_text(encoding="utf-8")
