@@ -13,27 +13,33 @@ the last by path); the others are still graded, shown in their own rows with sta
 Answer names are matched as written, else ignoring case where exactly one name of the sheet
 fits (the feedback says so); an unknown name close to one of the sheet's gets "did you mean".
 
-Outputs in ``out`` (each written atomically, the course gradebook last, so a crash leaves every
-file either the old one or the new one, never half of one)::
+Outputs in ``out`` (the ``feedback/`` folder exchanged for a complete new one in one step, then
+each other file written atomically, the course gradebook last, so a crash leaves every file
+either the old one or the new one, never half of one)::
 
     feedback/<id>.md         every student with a file whose id can be read: per task the
                              verdicts, or why the file was refused and their own template
     grades.json              every row with the full Grade records
     summary.md               counts, mean score, per-answer rates, named mistakes, rejected files
     report.html              the class report with plots (dynagrade.report_html)
-    gradebook-<task>.csv     a row per student of the task: per answer what they wrote, verdict, points
+    gradebook-<task>.csv     a row per student of the task: per answer what they wrote, verdict,
+                             points; the other students' keys wrong answers match (copy check)
     moodle.csv               Moodle's grade import: id number, email, a percentage per task
     gradebook.csv            a row per student: score, max and percent per task, the total
 
 The outputs hold no timestamps and no absolute paths: the same inputs give byte-identical files.
-Stale ``feedback/*.md`` files of an earlier run are removed, so that the folder always
-describes the latest run only.
+Stale ``feedback/*.md`` files of an earlier run are gone with the old folder, so that it always
+describes the latest run only.  Copy detection (:mod:`dynagrade.copies`) is for the instructor:
+the gradebook, ``summary.md`` and ``report.html`` show it, feedback and scores never do.
 """
 
 from __future__ import annotations
 
 import difflib
+import itertools
 import json
+import os
+import shutil
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -42,12 +48,22 @@ from types import MappingProxyType
 from typing import Literal
 
 from dynagrade import gradebook, reports
+from dynagrade.copies import CopyCheckFailed, CopyIndex, Finding
 from dynagrade.grading.grade import (
     SubmissionRejected,
     grade_submission,
+    match_answer_names,
     read_submissions_with_notes,
 )
-from dynagrade.layout import Entry, display, owner_of, read_limited, safe_name, walk
+from dynagrade.layout import (
+    Entry,
+    Roster,
+    display,
+    owner_of,
+    read_limited,
+    safe_name,
+    walk,
+)
 from dynagrade.manifest import Assignment, Manifest, write_atomic
 from dynagrade.models import AnswerKey, Grade, Submission
 
@@ -103,6 +119,9 @@ class Row:
     roster: bool
     names: Names = Names()
     modified: int = 0
+    copies: tuple[Finding, ...] = ()
+    """Other students' keys this file's wrong answers match (:mod:`dynagrade.copies`): for the
+    instructor's gradebook and reports only, never for feedback or the score."""
 
 
 @dataclass(frozen=True)
@@ -112,8 +131,8 @@ class BatchResult:
     ``rows``: one per assignment (manifest order), then every file row that counts for none.
     ``files``: one row per file and task it carries, sorted by relative path.
     ``counts``: rows by status over the files plus the missing assignments.
-    ``written``: the output files, in the order written (a file that already held exactly the
-    new text is left alone but listed).
+    ``written``: the output files, in the order written (a file outside ``feedback/`` that
+    already held exactly the new text is left alone but listed).
     """
 
     rows: tuple[Row, ...]
@@ -139,6 +158,8 @@ class BatchResult:
 
 def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
     """Map the submission's unknown answer names onto the key's, ignoring case if unambiguous."""
+    if all(name in key.answers for name in sub.answers):
+        return sub, Names()  # every name as on the sheet: the usual file
     expected = list(key.answers)
     given = dict(sub.answers)
     unknown = [n for n in given if n not in key.answers]
@@ -164,33 +185,42 @@ def match_names(sub: Submission, key: AnswerKey) -> tuple[Submission, Names]:
     return sub.model_copy(update={"answers": answers}), names
 
 
+_Graded = tuple[Grade, Names, tuple[Finding, ...]]
+"""One task of a file: its grade, how its answer names were matched, the copy matches."""
+
+
 @dataclass
 class _Grader:
     """The manifest, indexed once for a batch by (student id, task)."""
 
     manifest: Manifest
+    detect_copies: bool = False
     assignments: dict[tuple[str, str], Assignment] = field(init=False)
     students: dict[str, list[Assignment]] = field(init=False)
+    copies: CopyIndex | None = field(init=False, default=None)
+    roster: Roster | None = field(init=False, default=None)
 
     def __post_init__(self) -> None:
         self.assignments = {(a.id, a.task): a for a in self.manifest.students}
         self.students = {}
         for a in self.manifest.students:
             self.students.setdefault(a.id, []).append(a)
+        if self.detect_copies:
+            self.copies = CopyIndex(self.manifest)
 
-    def grade(self, path: Path, file: str) -> list[tuple[Grade, Names]]:
+    def grade(self, path: Path, file: str) -> list[_Graded]:
         """Grade one file (one Grade per task it carries); never raise for a bad file."""
         data: bytes | None = None
         try:
             data = read_limited(path, file)
             subs, notes = read_submissions_with_notes(data, source=file)
         except SubmissionRejected as error:
-            return [(self.refused(file, str(error), data), Names())]
+            return [(self.refused(file, str(error), data), Names(), ())]
         except Exception as error:  # a bug in reading must cost one row, not the batch
-            return [(self.refused(file, _internal(file, error), data), Names())]
+            return [(self.refused(file, _internal(file, error), data), Names(), ())]
         return [self._one(sub, file, notes) for sub in subs]
 
-    def _one(self, sub: Submission, file: str, notes: Sequence[str]) -> tuple[Grade, Names]:
+    def _one(self, sub: Submission, file: str, notes: Sequence[str]) -> _Graded:
         assignment = self.assignments.get((sub.id, sub.task))
         try:
             if sub.id not in self.students:
@@ -220,15 +250,34 @@ class _Grader:
                 matched, key, policy=self.manifest.policy, file=file, name=assignment.name,
                 notes=(*notes, *names.notes()),
             )  # fmt: skip
-            return _in_sheet_order(grade, assignment), names
+            return (
+                _in_sheet_order(grade, assignment),
+                names,
+                self._copies(assignment, key, grade, matched),
+            )
         except SubmissionRejected as error:
-            return _rejected(file, str(error), sub, assignment), Names()
+            return _rejected(file, str(error), sub, assignment), Names(), ()
         except Exception as error:  # a bug in grading must cost one row, not the batch
-            return _rejected(file, _internal(file, error), sub, assignment), Names()
+            return _rejected(file, _internal(file, error), sub, assignment), Names(), ()
+
+    def _copies(
+        self, assignment: Assignment, key: AnswerKey, grade: Grade, sub: Submission
+    ) -> tuple[Finding, ...]:
+        """The other keys this file's wrong answers match; () when not asked or nothing wrong."""
+        if self.copies is None or not any(v.status == "wrong" for v in grade.verdicts):
+            return ()
+        lookup, _ = match_answer_names(sub.answers, key.answers)
+        answers = {name: sub.answers.get(lookup.get(name, name)) for name in key.answers}
+        try:
+            return self.copies.matches(assignment, key, grade, answers)
+        except Exception as error:  # advice: a bug in it must never cost a grade, nor hide
+            return (CopyCheckFailed(f"{type(error).__name__}: {error}"),)
 
     def refused(self, file: str, reason: str, data: bytes | None) -> Grade:
         """A file that could not be read: say whose it is where its id or name tells."""
-        owner = owner_of(file, data, self.manifest)
+        if self.roster is None:
+            self.roster = Roster.of(self.manifest)
+        owner = owner_of(file, data, self.manifest, self.roster)
         known = owner.id in self.students
         assignment = self.assignments.get((owner.id or "", owner.task or ""))
         if known and owner.how:
@@ -249,6 +298,8 @@ class _Grader:
 
 
 def _in_sheet_order(grade: Grade, assignment: Assignment) -> Grade:
+    if tuple(v.name for v in grade.verdicts) == assignment.answers:
+        return grade
     place = {name: n for n, name in enumerate(assignment.answers)}
     verdicts = sorted(grade.verdicts, key=lambda v: place.get(v.name, len(place)))
     return grade.model_copy(update={"verdicts": tuple(verdicts)})
@@ -272,7 +323,7 @@ def grade_file(path: Path, manifest: Manifest, *, file: str | None = None) -> Gr
 def grade_file_tasks(path: Path, manifest: Manifest, *, file: str | None = None) -> list[Grade]:
     """Grade one submission file: one Grade per task it carries."""
     name = file if file is not None else display(str(path))
-    return [grade for grade, _ in _Grader(manifest).grade(Path(path), name)]
+    return [grade for grade, _, _ in _Grader(manifest).grade(Path(path), name)]
 
 
 def _rejected(
@@ -312,7 +363,7 @@ def grade_folder(
     folder, out = Path(folder), Path(out)
     _check_paths(folder, out)
     entries = sorted(walk(folder), key=lambda e: e.file.split("/"))
-    grader = _Grader(manifest)
+    grader = _Grader(manifest, detect_copies=True)
     file_rows: list[Row] = []
     with _progress(len(entries), enabled=progress) as advance:
         for entry in entries:
@@ -331,7 +382,7 @@ def grade_folder(
 
 def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
     if entry.problem is not None:
-        graded = [(_rejected(entry.file, entry.problem, None, None), Names())]
+        graded: list[_Graded] = [(_rejected(entry.file, entry.problem, None, None), Names(), ())]
     else:
         graded = grader.grade(entry.path, entry.file)
     return [
@@ -347,8 +398,9 @@ def _rows_of(entry: Entry, grader: _Grader) -> list[Row]:
             roster=False,
             names=names,
             modified=entry.modified,
+            copies=copies,
         )
-        for g, names in graded
+        for g, names, copies in graded
     ]
 
 
@@ -432,17 +484,14 @@ def _write_outputs(
 
     manifest = grader.manifest
     written: list[Path] = []
-    feedback_dir = out / "feedback"
     feedback = _feedback(grader, accounting)
-    for name, text in feedback.items():
-        path = feedback_dir / name
-        _write_if_changed(path, text)
-        written.append(path)
-    _remove_stale(feedback_dir, set(feedback))
+    _commit_feedback(out / "feedback", feedback)
+    written += [out / "feedback" / name for name in feedback]
     dialect = gradebook.EXCEL if excel else gradebook.PLAIN
     summary_rows = [
         reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade, r.task) for r in accounting
     ]
+    copies = copy_lines(rows)
     documents: list[tuple[str, str, str]] = [
         ("grades.json", _grades_json(rows), "utf-8"),
         (
@@ -451,10 +500,11 @@ def _write_outputs(
                 summary_rows,
                 roster_size=len(grader.students),
                 answer_names={t: gradebook.answer_names(manifest, t) for t in manifest.tasks},
+                copies=copies,
             ),
             "utf-8",
         ),
-        ("report.html", report_html.render(manifest, rows, accounting), "utf-8"),
+        ("report.html", report_html.render(manifest, rows, accounting, copies=copies), "utf-8"),
     ]
     for task in manifest.tasks:
         text = gradebook.task_csv(manifest, task, rows, dialect)
@@ -470,15 +520,53 @@ def _write_outputs(
     return written
 
 
+def copy_lines(rows: Sequence[Row]) -> list[reports.CopyLine]:
+    """The counted files with copy matches, in gradebook order (for summary.md, report.html)."""
+    return [
+        reports.CopyLine(
+            r.task or "", r.id or "", r.name or "", r.variant or "", r.file or "", r.copies
+        )
+        for r in rows
+        if r.roster and r.status == "graded" and r.copies
+    ]
+
+
 def _write_if_changed(path: Path, text: str, *, encoding: str = "utf-8") -> None:
     """Write atomically, unless the file already holds exactly this text (a re-run)."""
-    data = _printable(text)
     try:
-        if path.read_bytes() == data.encode(encoding):
+        data = text.encode(encoding)
+    except UnicodeEncodeError:
+        text = _printable(text)
+        data = text.encode(encoding)
+    try:
+        if path.read_bytes() == data:
             return
     except OSError:
         pass
-    write_atomic(path, data, encoding=encoding)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}-{next(_TEMPORARY)}.tmp")
+    try:
+        # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
+        fd = os.open(tmp, _TEMPORARY_FLAGS, 0o666)
+    except FileExistsError:  # a leftover of a crashed run with the same pid: a random name
+        write_atomic(path, text, encoding=encoding)
+        return
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)  # a reader sees the old file or the new one, never half of one
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+_TEMPORARY = itertools.count()
+_TEMPORARY_FLAGS = (
+    os.O_WRONLY
+    | os.O_CREAT
+    | os.O_EXCL
+    | getattr(os, "O_NOFOLLOW", 0)
+    | getattr(os, "O_CLOEXEC", 0)
+)
 
 
 def _grades_json(rows: list[Row]) -> str:
@@ -530,9 +618,11 @@ def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
             )
         stray = [r for r in own if (r.id, r.task) not in grader.assignments]
         text = reports.feedback_markdown(
-            student_id, assignments[0].name, sections,
+            student_id,
+            assignments[0].name,
+            sections,
             stray=tuple(_feedback_file(r) for r in stray),
-        )  # fmt: skip
+        )
         out[_unique_name(student_id, taken)] = text
     return out
 
@@ -579,13 +669,68 @@ def _unique_name(student_id: str, taken: set[str]) -> str:
     return name
 
 
-def _remove_stale(feedback_dir: Path, keep: set[str]) -> None:
-    """Remove feedback files of an earlier run that this run did not write."""
-    if not feedback_dir.is_dir():
-        return
-    for item in feedback_dir.iterdir():
-        if item.suffix == ".md" and item.name not in keep and item.is_file():
-            item.unlink(missing_ok=True)
+def _commit_feedback(feedback_dir: Path, feedback: Mapping[str, str]) -> None:
+    """Replace ``feedback/`` by a folder of exactly this run's files, in one step.
+
+    The files are written into a fresh folder beside it, then the two folders are exchanged
+    atomically (``renameat2``), so a reader sees the old feedback or the new, never a mix, and
+    feedback of an earlier run that this run did not write is gone with the old folder.  Files
+    that are not feedback (anything but ``*.md``) are moved into the new folder first: nothing
+    of the instructor's is lost.  One folder rename costs less than a rename per file.
+    """
+    parent = feedback_dir.parent
+    parent.mkdir(parents=True, exist_ok=True)
+    staging = parent / f".{feedback_dir.name}.{os.getpid()}.tmp"
+    if staging.exists():  # a leftover of a crashed run with the same pid
+        shutil.rmtree(staging)
+    staging.mkdir()
+    try:
+        for name, text in feedback.items():
+            # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
+            fd = os.open(staging / name, _NEW_FILE_FLAGS, 0o666)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(_printable(text).encode("utf-8"))
+        if not feedback_dir.is_dir():
+            os.replace(staging, feedback_dir)
+            return
+        for item in feedback_dir.iterdir():
+            if not (item.suffix == ".md" and item.is_file()) and item.name not in feedback:
+                os.replace(item, staging / item.name)
+        _exchange(staging, feedback_dir)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    shutil.rmtree(staging)  # now the old feedback
+
+
+_NEW_FILE_FLAGS = (
+    os.O_WRONLY
+    | os.O_CREAT
+    | os.O_EXCL
+    | getattr(os, "O_NOFOLLOW", 0)
+    | getattr(os, "O_CLOEXEC", 0)
+)
+
+
+def _exchange(a: Path, b: Path) -> None:
+    """Swap two folders atomically (Linux ``renameat2(RENAME_EXCHANGE)``); elsewhere, or on a
+    file system without it, by two renames (the old folder is kept until the new one is in)."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        renameat2 = None
+    if renameat2 is not None:
+        at_cwd, exchange = -100, 2
+        if renameat2(at_cwd, os.fsencode(a), at_cwd, os.fsencode(b), exchange) == 0:
+            return
+    aside = b.with_name(f".{b.name}.{os.getpid()}.old")
+    os.replace(b, aside)
+    os.replace(a, b)
+    os.replace(aside, a)
 
 
 # --------------------------------------------------------------------------- helpers

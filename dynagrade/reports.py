@@ -15,8 +15,13 @@ import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from dynagrade.models import Grade, Verdict
+
+if TYPE_CHECKING:
+    from dynagrade.copies import Finding
 
 ROW_STATUSES = ("graded", "rejected", "duplicate", "missing")
 VERDICT_STATUSES = ("correct", "wrong", "invalid", "missing")
@@ -29,18 +34,37 @@ _MD_SPECIAL = re.compile(r"([\\`*_\[\]|#~])")
 
 def md(text: object) -> str:
     """Escape text for inline Markdown: one line, HTML specials as entities, emphasis escaped."""
-    out = " ".join(str(text).split())  # newlines and tabs would break the list structure
+    text = str(text)
+    return _md_cached(text) if len(text) <= CACHED_TEXT else _md(text)
+
+
+CACHED_TEXT = 300
+"""Texts up to this length are escaped once per batch (labels, messages and names repeat over
+a class's feedback); longer, untrusted ones are not kept."""
+
+
+def _md(text: str) -> str:
+    out = " ".join(text.split())  # newlines and tabs would break the list structure
     out = out.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     return _MD_SPECIAL.sub(r"\\\1", out)
 
 
 def code(text: object) -> str:
     """Show text as an inline code span (one line) whose fence beats any backtick run in it."""
-    out = " ".join(str(text).split())
+    text = str(text)
+    return _code_cached(text) if len(text) <= CACHED_TEXT else _code(text)
+
+
+def _code(text: str) -> str:
+    out = " ".join(text.split())
     longest = max((len(m) for m in re.findall(r"`+", out)), default=0)
     fence = "`" * (longest + 1)
     pad = " " if out.startswith("`") or out.endswith("`") or not out else ""
     return f"{fence}{pad}{out}{pad}{fence}"
+
+
+_md_cached = lru_cache(maxsize=4096)(_md)
+_code_cached = lru_cache(maxsize=4096)(_code)
 
 
 def number(value: float) -> str:
@@ -222,18 +246,41 @@ class SummaryRow:
     task: str | None = None
 
 
+@dataclass(frozen=True)
+class CopyLine:
+    """A counted file whose wrong answers match other students' keys (instructor only)."""
+
+    task: str
+    id: str
+    name: str
+    variant: str
+    file: str
+    matches: tuple[Finding, ...]
+
+
+COPY_RULE = (
+    "Wrong answers without a named mistake that the grader, with the other key's tolerance, "
+    "would grade correct against another student's key of the task; reported when two or more "
+    "answers (the only answer of a one-answer task) match the same key, leaving out answers "
+    "that match the student's own key as well and common values (matching many keys). "
+    "Evidence to look at, not proof; grades are unchanged and students are not told."
+)
+
+
 def summary_markdown(
     rows: Sequence[SummaryRow],
     *,
     roster_size: int,
     answer_names: Mapping[str, Sequence[str]],
+    copies: Sequence[CopyLine] = (),
 ) -> str:
     """Return the instructor's summary of a batch.
 
     ``rows`` are the accounting rows: one per file and task, then one per missing task of a
     student (so every count adds up).  ``answer_names`` maps each task to its answer names in
     the sheets' order.  Score statistics use the rows whose status is ``graded``: a duplicate
-    that does not count is left out.
+    that does not count is left out.  ``copies``: the counted files whose wrong answers match
+    another student's key (:mod:`dynagrade.copies`), listed for the instructor.
     """
     files = [row for row in rows if row.file is not None]
     counts = Counter(row.status for row in rows)
@@ -254,6 +301,7 @@ def summary_markdown(
     for task, names in answer_names.items():
         lines += _answer_rates([g for g in graded if g.task == task], names, task)
     lines += _mistakes(graded)
+    lines += _copies(copies)
     lines += _listing(
         "Rejected files",
         [row for row in files if row.status == "rejected"],
@@ -325,6 +373,19 @@ def _mistakes(graded: Iterable[Grade]) -> list[str]:
         return [*lines, "none", ""]
     for mistake, count in sorted(counter.items(), key=lambda item: (-item[1], item[0])):
         lines.append(f"- {md(mistake)}: {count} answer{'s' if count != 1 else ''}")
+    return [*lines, ""]
+
+
+def _copies(copies: Sequence[CopyLine]) -> list[str]:
+    lines = ["## Answers that match another student's key", "", COPY_RULE, ""]
+    if not copies:
+        return [*lines, "none", ""]
+    for line in copies:
+        for match in line.matches:
+            lines.append(
+                f"- {md(line.id)} ({md(line.name)}, task {md(line.task)}, variant "
+                f"{md(line.variant)}, {code(line.file)}): {md(match.describe())}"
+            )
     return [*lines, ""]
 
 
