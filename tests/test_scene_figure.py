@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -10,8 +11,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from dynagrade import figcheck
 from dynagrade.scene.figure import BOX, H, W, _add, draw, layout, outline
-from dynagrade.scene.figure_names import force_letter, named_points
+from dynagrade.scene.figure_names import force_letter, geometric_parameters, named_points
 from dynagrade.scene.figure_svg import pretty_expr, seg_dist
 from dynagrade.scene.model import Model, Scene
 from dynagrade.tasks.t82 import solver
@@ -300,3 +302,210 @@ def test_force_letters_are_the_sheets(magnitude: str, name: str, printed: str) -
 )
 def test_expressions_are_printed_as_a_textbook_does(expr: str, printed: str | None) -> None:
     assert pretty_expr(expr) == printed
+
+
+# --------------------------------------------------------------------------- issue 13's primitives
+
+SVG_NS = "{http://www.w3.org/2000/svg}"
+
+
+def _groups(svg: str, role: str, name: str) -> list[ET.Element]:
+    root = ET.fromstring(svg)
+    return [g for g in root.iter(f"{SVG_NS}g")
+            if g.get("data-role") == role and g.get("data-name") == name]  # fmt: skip
+
+
+def _points(el: ET.Element) -> list[tuple[float, float]]:
+    nums = [float(x) for x in re.findall(r"-?\d+\.\d+", el.get("points", ""))]
+    return list(zip(nums[::2], nums[1::2], strict=True))
+
+
+def _centre(svg: str, body: str) -> tuple[float, float, float]:
+    """Return (cx, cy, r) of a body's largest circle."""
+    circles = [c for g in _groups(svg, "body", body) for c in g.iter(f"{SVG_NS}circle")]
+    c = max(circles, key=lambda c: float(c.get("r", "0")))
+    return float(c.get("cx", "0")), float(c.get("cy", "0")), float(c.get("r", "0"))
+
+
+def _torsion_drum(svg: str) -> None:
+    """The spiral winds twice about the drum's axle from next to it; its outer end is led out
+    of the drum to the frame's hatched anchor; both ends touch a drawn outline."""
+    cx, cy, r = _centre(svg, "drum")
+    (spiral,) = [e for g in _groups(svg, "spring", "S") for e in g.iter(f"{SVG_NS}polyline")]
+    ps = _points(spiral)
+    turn = sum(
+        (math.atan2(b[1] - cy, b[0] - cx) - math.atan2(a[1] - cy, a[0] - cx) + math.pi)
+        % (2 * math.pi)
+        - math.pi
+        for a, b in itertools.pairwise(ps[:-1])
+    )
+    assert abs(turn) > 4 * math.pi
+    assert math.dist(ps[0], (cx, cy)) < 4 and math.dist(ps[-1], (cx, cy)) > r
+    assert _groups(svg, "support", "frame-S")
+    root, _ = figcheck.parse(svg)
+    assert root is not None and figcheck.check_thread_ends(root, roles=("spring",)) == []
+
+
+def _torsion_hub(svg: str) -> None:
+    """On a point hub (a pendulum's axle) the spiral is drawn about the hub, anchored."""
+    assert _groups(svg, "spring", "O") and _groups(svg, "support", "frame-O")
+
+
+def _screw(svg: str) -> None:
+    """A threaded shaft leaves the flywheel's rim along the screw's axis and runs through the
+    nut (the nut's box sits on the shaft's axis, the shaft passes beyond it)."""
+    cx, cy, r = _centre(svg, "screw")
+    paths = [p for g in _groups(svg, "body", "screw") for p in g.iter(f"{SVG_NS}path")]
+    assert paths, "no threaded shaft"
+    ys = [float(y) for y in re.findall(r"-?\d+\.\d+,(-?\d+\.\d+)", paths[0].get("d", ""))]
+    xs = [float(x) for x in re.findall(r"(-?\d+\.\d+),-?\d+\.\d+", paths[0].get("d", ""))]
+    (nut,) = [e for g in _groups(svg, "body", "nut") for e in g.iter(f"{SVG_NS}rect")]
+    nut_y = float(nut.get("y", "0")) + float(nut.get("height", "0")) / 2
+    nut_x = float(nut.get("x", "0")) + float(nut.get("width", "0")) / 2
+    assert min(ys) == pytest.approx(cy + r, abs=0.01) and max(ys) > nut_y + 5
+    assert max(abs(x - cx) for x in xs) <= 3.5 + 1e-6 and nut_x == pytest.approx(cx, abs=0.01)
+
+
+def _rack(svg: str) -> None:
+    """The rack is a toothed bar whose tooth tips touch the pinion's pitch circle below it."""
+    cx, cy, r = _centre(svg, "pinion")
+    bar = _groups(svg, "body", "rack")
+    (teeth,) = [e for g in bar for e in g.iter(f"{SVG_NS}polyline")]
+    tips = _points(teeth)
+    assert len(tips) > 10
+    assert min(math.dist(p, (cx, cy)) for p in tips) == pytest.approx(r, abs=0.05)
+    assert all(p[1] >= cy + r - 0.05 for p in tips)  # below the pinion, none inside it
+    assert [e for g in bar for e in g.iter(f"{SVG_NS}polygon")]
+    assert _groups(svg, "support", "ground-rack")
+
+
+def _joint(svg: str) -> None:
+    """The massless joint is a small ring, not a box, and both springs end on it."""
+    assert not [e for g in _groups(svg, "body", "J") for e in g.iter(f"{SVG_NS}rect")]
+    assert _centre(svg, "J")[2] == pytest.approx(5.0)
+    root, _ = figcheck.parse(svg)
+    assert root is not None and figcheck.check_thread_ends(root, roles=("spring",)) == []
+
+
+def _turn(svg: str) -> None:
+    """A rotation coordinate on a body on no axle: a curved arrow about the cylinder."""
+    (g,) = _groups(svg, "coordinate", "phi")
+    assert "A " in next(g.iter(f"{SVG_NS}path")).get("d", "")
+
+
+def _circle(svg: str) -> None:
+    """A bob on a circle: a hinge at the pivot, the radius to the bob, φ curved about the pivot
+    starting at the drawn radius."""
+    (hinge,) = _groups(svg, "support", "pivot-bob")
+    (pin,) = list(hinge.iter(f"{SVG_NS}circle"))
+    px, py = float(pin.get("cx", "0")), float(pin.get("cy", "0"))
+    (radius,) = [e for g in _groups(svg, "body", "bob") for e in g.iter(f"{SVG_NS}line")]
+    assert (float(radius.get("x1", "0")), float(radius.get("y1", "0"))) == pytest.approx((px, py))
+    (g,) = _groups(svg, "coordinate", "phi")
+    d = next(g.iter(f"{SVG_NS}path")).get("d", "")
+    m = re.match(r"M (-?[\d.]+),(-?[\d.]+) A (-?[\d.]+)", d)
+    assert m is not None
+    start, r = (float(m[1]), float(m[2])), float(m[3])
+    assert math.dist(start, (px, py)) == pytest.approx(r, abs=0.02)
+    assert start[0] == pytest.approx(px, abs=0.02) and start[1] > py  # on the hanging radius
+
+
+def _scene(parameters: dict, coordinates: list, bodies: list, connections: list,
+           forces: list | None = None, vertical: bool = True) -> dict:  # fmt: skip
+    return {"title": "primitive", "parameters": parameters, "coordinates": coordinates,
+            "vertical": vertical, "bodies": bodies, "connections": connections,
+            "forces": forces or []}  # fmt: skip
+
+
+PRIMITIVES = {
+    "torsion spring on a drum": (
+        _scene({"m1": "kg", "m2": "kg", "R": "m", "ct": "N*m"}, ["phi"],
+               [{"name": "drum", "mass": "m2", "shape": "disk", "radius": "R"},
+                {"name": "load", "mass": "m1"}],
+               [{"kind": "fixed", "body": "drum", "coordinate": "phi"},
+                {"kind": "slides", "body": "load", "x": "R", "y": -0.6, "angle": 270},
+                {"kind": "thread", "name": "t", "segments": [
+                    {"a": {"body": "drum", "radius": "R", "side": "left"},
+                     "b": {"body": "load"}, "angle": 270}]}],
+               [{"kind": "torsion_spring", "name": "S", "body": "drum", "c": "ct"}]),
+        {"m1": 1.0, "m2": 2.0, "R": 0.2, "ct": 20.0}, [("spring", "S"), ("label", "ct")],
+        _torsion_drum,
+    ),
+    "torsion spring on a pendulum's hub": (
+        _scene({"m": "kg", "l": "m", "c": "N*m"}, ["phi"],
+               [{"name": "hub", "mass": 0}, {"name": "rod", "mass": "m", "shape": "rod",
+                                             "length": "l"}],
+               [{"kind": "fixed", "body": "hub", "coordinate": "phi"},
+                {"kind": "carried", "body": "rod", "carrier": "hub", "radius": "l/2",
+                 "angle": 0, "rigid": True}],
+               [{"kind": "torsion_spring", "name": "O", "body": "hub", "c": "c"}]),
+        {"m": 3.0, "l": 0.8, "c": 12.0}, [("spring", "O"), ("label", "c")], _torsion_hub,
+    ),
+    "screw and nut": (
+        _scene({"M": "kg", "mw": "kg", "R": "m", "p": "m"}, ["s"],
+               [{"name": "screw", "mass": "mw", "shape": "disk", "radius": "R"},
+                {"name": "nut", "mass": "M"}],
+               [{"kind": "fixed", "body": "screw"},
+                {"kind": "slides", "body": "nut", "y": -0.5, "angle": 270, "coordinate": "s"},
+                {"kind": "screw", "body": "nut", "turns": "screw", "pitch": "p",
+                 "angle": 270}]),
+        {"M": 1.0, "mw": 1.0, "R": 0.2, "p": 0.01}, [("body", "screw"), ("body", "nut")],
+        _screw,
+    ),
+    "rack and pinion": (
+        _scene({"m": "kg", "M": "kg", "r": "m", "M0": "N*m"}, ["th"],
+               [{"name": "pinion", "mass": "m", "shape": "disk", "radius": "r"},
+                {"name": "rack", "mass": "M"}],
+               [{"kind": "fixed", "body": "pinion", "coordinate": "th"},
+                {"kind": "slides", "body": "rack", "y": -1, "angle": 0},
+                {"kind": "rack", "body": "rack", "pinion": "pinion", "angle": 0,
+                 "side": "right", "pitch": "2*pi*r"}],
+               [{"kind": "couple", "body": "pinion", "moment": "M0"}], vertical=False),
+        {"m": 1.0, "M": 1.0, "r": 0.3, "M0": 1.0}, [("body", "rack"), ("couple", "M0")], _rack,
+    ),
+    "springs in series through a massless joint": (
+        _scene({"m": "kg", "c1": "N/m", "c2": "N/m"}, ["y"],
+               [{"name": "load", "mass": "m"}, {"name": "J", "mass": 0}],
+               [{"kind": "slides", "body": "load", "y": -1, "angle": 270, "coordinate": "y"},
+                {"kind": "joint", "body": "J", "y": -0.5, "angle": 270}],
+               [{"kind": "spring", "name": "1", "body": "J", "c": "c1", "angle": 270},
+                {"kind": "spring", "name": "2", "body": "load", "to": "J", "c": "c2",
+                 "angle": 270}]),
+        {"m": 2.0, "c1": 300.0, "c2": 600.0}, [("spring", "1"), ("spring", "2")], _joint,
+    ),
+    "turn of a cylinder unwinding": (
+        _scene({"m": "kg", "R": "m"}, ["phi"],
+               [{"name": "cyl", "mass": "m", "shape": "disk", "radius": "R"}],
+               [{"kind": "slides", "body": "cyl", "y": -1, "angle": 270, "rotates": True},
+                {"kind": "turn", "body": "cyl", "coordinate": "phi"},
+                {"kind": "thread", "name": "t", "segments": [
+                    {"a": {}, "b": {"body": "cyl", "radius": "R", "side": "left"},
+                     "angle": 270}]}]),
+        {"m": 1.0, "R": 0.2}, [("label", "phi")], _turn,
+    ),
+    "bob on a circle": (
+        _scene({"m": "kg", "l": "m"}, ["phi"], [{"name": "bob", "mass": "m"}],
+               [{"kind": "circle", "body": "bob", "radius": "l", "angle": 270,
+                 "coordinate": "phi", "rotates": False}]),
+        {"m": 1.0, "l": 1.0}, [("dimension", "l"), ("label", "l")], _circle,
+    ),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", list(PRIMITIVES))
+def test_primitive_is_drawn(name: str) -> None:
+    """Each primitive of issue 13 is drawn as what it is, with its role and name, and the figure
+    passes the contract (every body, given and coordinate labelled)."""
+    data, values, wanted, looks = PRIMITIVES[name]
+    model = Model(Scene.model_validate(data))
+    svg = draw(model, {**values, "g": 9.81})
+    assert svg == draw(model, {**values, "g": 9.81})
+    labels = [b.name for b in model.scene.bodies] + geometric_parameters(model.scene)
+    assert figcheck.check(svg, labels=labels, coordinates=model.scene.coordinates) == []
+    root, _ = figcheck.parse(svg)
+    assert root is not None and figcheck.labels_crossing_lines(root) == []
+    for role, element in [*wanted, ("coordinate", model.scene.coordinates[0])]:
+        assert _groups(svg, role, element) or ET.fromstring(svg).findall(
+            f".//*[@data-role='{role}'][@data-name='{element}']"
+        ), f"no {role} {element}"
+    looks(svg)

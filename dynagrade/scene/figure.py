@@ -22,24 +22,27 @@ ride on (a plate, a cart, a prism) as one outline: the convex hull of their face
 its own ground (a cart gets wheels).  A thread end at a body's centre ends on its outline (a
 box's edge, a movable block's hook on the rim).  Two fixed faces meeting near their ends are
 joined into a wedge.  Arrows count in the fit: never clipped.  The SVG itself (roles, labels,
-bearings, coordinates, givens) is written by :mod:`dynagrade.scene.figure_draw`.
+bearings, coordinates, givens) is written by :mod:`dynagrade.scene.figure_draw` and its parts.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import sympy as sp
 
 from dynagrade.scene.connections import (
     Carried,
+    Circle,
     CrankSlider,
     End,
     Fixed,
     Gear,
+    Joint,
+    Rack,
     Rolls,
     Slides,
     Thread,
@@ -54,6 +57,8 @@ from dynagrade.scene.model import Model
 W, H = 560, 400
 ML, MR, MT, MB = 44, 44, 36, 32  # margins (px); each note adds a line at the bottom
 BOX = (26.0, 16.0)  # a load's box (px)
+NODE = 5.0  # a massless joint between springs: a small ring (px; below 5 reads as schematic)
+TOOTH, RACK = 5.0, 14.0  # a rack: tooth height and bar depth from its pitch line (px)
 
 
 @dataclass(frozen=True)
@@ -68,6 +73,7 @@ class Shape:
     ends: tuple[Pt, Pt] | None = None
     arms: tuple[Pt, ...] = ()  # a cage: the centres of what it carries
     poly: tuple[Pt, ...] = ()  # a hull: its outline
+    teeth: tuple[Pt, ...] = ()  # a rack: the zigzag of its teeth along the pitch line
 
 
 @dataclass(frozen=True)
@@ -157,6 +163,12 @@ class _World:
     theta: dict[str, float] | None = None
     carried: frozenset[str] = frozenset()
     """Bodies whose line belongs to a moving body (a slot, a cart's deck): not ground."""
+    pivots: dict[str, Pt] = field(default_factory=dict)
+    """A body on a ``circle``: the fixed centre of its circle."""
+    racks: dict[str, tuple[Pt, Pt, Pt]] = field(default_factory=dict)
+    """A rack: its pitch point on the pinion, its direction e and the normal away from the pinion."""
+    joints: frozenset[str] = frozenset()
+    """Massless joints between springs in series (drawn as nodes)."""
 
 
 def _point(ev: _Eval, w: _World, body: str, radius: object, at: str | float | int) -> Pt:
@@ -173,6 +185,7 @@ def _world(model: Model, ev: _Eval) -> _World:
                         if isinstance(c, (Slides, Rolls)) and c.carrier is not None)  # fmt: skip
     w = _World({n: (p[0], p[1]) for n, p in full.items()}, {}, {}, {}, {}, [], carried=carried)
     w.theta = {n: p[2] for n, p in full.items()}
+    w.joints = frozenset(c.body for c in model.scene.connections if isinstance(c, Joint))
     along: dict[str, float] = {}  # a rod welded to a cage: the direction of its offset
     for c in model.scene.connections:
         if isinstance(c, Carried) and c.rigid and abs(ev.val(c.radius)) > 1e-12:
@@ -200,6 +213,10 @@ def _world(model: Model, ev: _Eval) -> _World:
             w.pins.append(pin)
             if c.rod is not None:
                 w.rods[c.rod] = (pin, w.pose[c.slider])
+        elif isinstance(c, Circle):
+            w.pivots[c.body] = (ev.val(c.x), ev.val(c.y))
+        elif isinstance(c, Rack):
+            _mesh(ev, w, c)
     for f in model.scene.forces:  # a spring's point on a wheel is a rim of it too
         if isinstance(f, Spring) and f.radius is not None and f.body in full:
             w.rims.setdefault(f.body, []).append(ev.val(f.radius))
@@ -227,6 +244,25 @@ def _world(model: Model, ev: _Eval) -> _World:
             w.rims[b.name] = [r for r in w.rims.get(b.name, [])
                               if r <= w.radius[b.name] + 1e-12]  # fmt: skip
     return w
+
+
+def _mesh(ev: _Eval, w: _World, c: Rack) -> None:
+    """Put a rack's teeth on its pinion's pitch circle: keep its place along e, move it across
+    onto the pitch line (a rack's centre across its line is no datum; its mesh is)::
+
+          ( pinion )     T = C + r n,  n = k×e ("left") or -(k×e) ("right")
+        ─────T──────► e  the rack's pose P -> P - ((P - T)·n) n
+        ▓▓▓▓▓▓▓▓▓▓▓▓
+    """
+    r = ev.val(c.radius) if c.radius is not None else ev.val(c.pitch) / (2 * math.pi)
+    e = ev.unit(c.angle)
+    n = (-e[1], e[0]) if c.side == "left" else (e[1], -e[0])
+    tip = _add(w.pose[c.pinion], n, r)
+    p = w.pose[c.body]
+    across = (p[0] - tip[0]) * n[0] + (p[1] - tip[1]) * n[1]
+    w.pose[c.body] = _add(p, n, -across)
+    w.racks[c.body] = (tip, e, n)
+    w.rims.setdefault(c.pinion, []).append(r)
 
 
 def _segments(
@@ -268,7 +304,8 @@ def _anchor(base: Pt, d: Pt, box: tuple[float, float, float, float]) -> Pt:
 def _surface_bodies(w: _World) -> list[str]:
     """Return the body of each surface :func:`_surfaces` draws, in its order."""
     return [n for n, (e, rolling, _) in w.lines.items()
-            if rolling is not None or (n not in w.radius and abs(e[0]) > 1e-6)]  # fmt: skip
+            if rolling is not None or n in w.racks
+            or (n not in w.radius and abs(e[0]) > 1e-6)]  # fmt: skip
 
 
 def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str, bool, str]]:
@@ -278,6 +315,8 @@ def _surfaces(model: Model, w: _World, ext: float) -> list[tuple[Pt, Pt, Pt, str
     for name, (e, rolling, text) in w.lines.items():
         if rolling is not None:
             side, foot, boxed = (e[1], -e[0]), rolling, False
+        elif name in w.racks:  # the guide behind the bar, away from the pinion
+            side, foot, boxed = w.racks[name][2], 0.0, True
         elif name not in w.radius and abs(e[0]) > 1e-6:
             side, foot, boxed = ((e[1], -e[0]) if e[0] > 0 else (-e[1], e[0])), 0.0, True
         else:
@@ -309,6 +348,7 @@ def layout(
     w = _world(model, ev)
     raw = _segments(model, ev, w)
     core = [*w.pose.values(), *(p for r in w.rods.values() for p in r), *w.pins]
+    core += [*w.pivots.values(), *(m[0] for m in w.racks.values())]
     core += [_add(w.pose[n], d, r) for n, r in w.radius.items() for d in ((1, 1), (-1, -1))]
     core += [p for seg in raw for p in seg[2:4] if p is not None]
     springs = [f for f in model.scene.forces if isinstance(f, Spring) and f.drawn]
@@ -375,6 +415,12 @@ def layout(
         elif b.name in w.radius:
             r, small = w.radius[b.name], min(w.rims.get(b.name) or [math.inf])
             shapes[b.name] = Shape("circle", c, s * r, s * small if small < r * 0.999 else 0.0)
+        elif b.name in w.racks:
+            pinion = next(x.pinion for x in model.scene.connections
+                          if isinstance(x, Rack) and x.body == b.name)  # fmt: skip
+            shapes[b.name] = _rack(px, w.racks[b.name], c, s * w.radius.get(pinion, 0.0))
+        elif b.name in w.joints:
+            shapes[b.name] = Shape("circle", c, NODE)
         else:
             e = w.lines[b.name][0] if b.name in w.lines else (1.0, 0.0)
             level = abs(e[0]) < 1e-6  # a hanging load
@@ -385,7 +431,7 @@ def layout(
               if name in w.carried}  # fmt: skip
     owner = dict(zip([(t[0], t[1]) for t in surf], _surface_bodies(w), strict=True))
     for p, p2, (nx, ny), label, boxed, pname in surf:
-        shift = BOX[1] / 2 if boxed else 0.0
+        shift = (RACK if owner[(p, p2)] in w.racks else BOX[1] / 2) if boxed else 0.0
         ends = (_add(px(p), (nx, -ny), shift), _add(px(p2), (nx, -ny), shift))
         surfaces.append(Surface(ends, (nx, -ny), label, moving=(p, p2) in moving,
                                 name=pname, body=owner[(p, p2)]))  # fmt: skip
@@ -419,13 +465,16 @@ def layout(
     coil_px = []
     for wa, wb, wall, ctext, cname in coils:
         pa, pb = px(wa), px(wb)
-        holder = shapes.get(next(f.body for f in springs if f.name == cname))
+        spring = next(f for f in springs if f.name == cname)
+        holder = shapes.get(spring.body)
         if (
             holder is not None
-            and holder.kind in ("box", "hull")
+            and (holder.kind in ("box", "hull") or spring.body in w.joints)
             and math.dist(pa, holder.centre) < 1e-6
         ):
             pa = _edge(holder, pa, pb)
+        if spring.to in w.joints and math.dist(pb, shapes[spring.to].centre) < 1e-6:
+            pb = _edge(shapes[spring.to], pb, pa)  # a joint node: the spring ends on its ring
         coil_px.append((pa, pb, wall, ctext, cname))
     return Layout(
         s, origin, shapes, tuple(segments),
@@ -433,6 +482,28 @@ def layout(
         tuple(surfaces), supports, tuple(px(p) for p in w.pins), tuple(arrows), tuple(couples),
         tuple(coil_px), tuple(brakes), ev=ev, world=w,
     )  # fmt: skip
+
+
+def _rack(px: Any, mesh: tuple[Pt, Pt, Pt], c: Pt, pitch: float) -> Shape:
+    r"""Return a rack (px): a bar behind its pitch line, teeth up to it, running past the pinion
+    and past its own drawn place ``c``::
+
+        /\/\/\/\/\/\   tips on the pitch line (depth 0), roots at TOOTH
+        ▓▓▓▓▓▓▓▓▓▓▓▓   bar from TOOTH to RACK, its back on the guide
+    """
+    tip, (ex, ey), (nx, ny) = px(mesh[0]), mesh[1], mesh[2]
+    e, n = (ex, -ey), (nx, -ny)
+    t_c = (c[0] - tip[0]) * e[0] + (c[1] - tip[1]) * e[1]
+    half = max(1.6 * pitch, 45.0)
+    t0, t1 = min(-half, t_c - 20), max(half, t_c + 20)
+
+    def at(t: float, depth: float) -> Pt:
+        return _add(_add(tip, e, t), n, depth)
+
+    poly = (at(t0, TOOTH), at(t1, TOOTH), at(t1, RACK), at(t0, RACK))
+    steps = max(int((t1 - t0) / 8), 2)
+    teeth = tuple(at(t0 + (t1 - t0) * k / steps, 0.0 if k % 2 else TOOTH) for k in range(steps + 1))
+    return Shape("hull", at((t0 + t1) / 2, (TOOTH + RACK) / 2), poly=poly, teeth=teeth)
 
 
 def _join(surfaces: list[Surface]) -> list[Surface]:
