@@ -22,7 +22,10 @@ from dynagrade.scene.figure_svg import Canvas, add, circle, line, n2, polygon, p
 
 
 def draw_bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: Marks,
-            links: Sequence[tuple[str, Pt, Pt]], kinds: Mapping[str, str | None]) -> None:  # fmt: skip
+            links: Sequence[tuple[str, Pt, Pt]], kinds: Mapping[str, str | None],
+            aliases: Mapping[str, str]) -> None:  # fmt: skip
+    """Draw every body, largest filled first, and queue its label (``aliases``: the bodies the
+    text calls by their points, see :func:`~.figure_names.sheet_names`)."""
     filled = sorted((n for n, sh in lay.shapes.items() if area(sh) > 0),
                     key=lambda n: -area(lay.shapes[n]))  # fmt: skip
     still = still_wheels(lay)
@@ -109,8 +112,13 @@ def draw_bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: Marks,
                    outline_lines(sh))  # fmt: skip
         elif sh.kind == "thread" and sh.ends:
             cv.add("body", name, line(*sh.ends, 3.0, color="#555"), [sh.ends])
+    crank_bodies = [c.crank for c in lay.ev.model.scene.connections
+                    if isinstance(c, CrankSlider)]  # fmt: skip
     for name, sh in lay.shapes.items():
         text = pretty(names[name]) if POINT.match(names[name]) else names[name]
+        if name in aliases:  # "the crank OA": named along its arm, as the sheet names it
+            _crank_label(lay, name, aliases[name], crank_bodies, bars, marks)
+            continue
         if sh.kind == "circle":
             inside = sh.radius >= 20 and (not sh.inner or sh.radius - sh.inner > 14)
             if inside:
@@ -131,6 +139,23 @@ def draw_bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: Marks,
             mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
             u = unit(a, b)
             marks.put(0, Label(mid, text, name, dist=6, prefer=(-u[1], u[0])))
+
+
+def _crank_label(lay: Layout, name: str, alias: str, cranks: Sequence[str],
+                 bars: Sequence[tuple[str, Pt, Pt]], marks: Marks) -> None:  # fmt: skip
+    """Queue the label of a crank the text calls ``alias`` ("OA") in the middle of its arm: to
+    its crank pin, or along its first bar; nothing where a rod of that name is drawn."""
+    if alias in lay.shapes:
+        return  # the arm is a body of its own, labelled OA
+    sh = lay.shapes[name]
+    arms = [lay.pins[k] for k, c in enumerate(cranks) if c == name]
+    arms += [b if math.dist(a, sh.centre) < 1.0 else a for n, a, b in bars if n == name]
+    pin = arms[0] if arms else sh.centre
+    u = unit(sh.centre, pin) if arms else (1.0, 0.0)
+    mid = ((sh.centre[0] + pin[0]) / 2, (sh.centre[1] + pin[1]) / 2)
+    marks.put(0, Label(mid, pretty(alias), alias, dist=6 if arms else sh.radius + 3,
+                       prefer=(-u[1], u[0])))  # fmt: skip
+    marks.named.add(alias)
 
 
 def _screws(cv: Canvas, lay: Layout) -> None:

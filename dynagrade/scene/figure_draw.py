@@ -29,7 +29,7 @@ from dynagrade.scene.figure_elastic import draw_springs, draw_threads
 from dynagrade.scene.figure_forces import draw_coordinates, draw_forces
 from dynagrade.scene.figure_givens import draw_givens
 from dynagrade.scene.figure_marks import Marks, circle_lines
-from dynagrade.scene.figure_names import called
+from dynagrade.scene.figure_names import called, sheet_names
 from dynagrade.scene.figure_points import draw_points
 from dynagrade.scene.figure_supports import draw_bearings, draw_surfaces
 from dynagrade.scene.figure_svg import SIZE, Canvas, circle, n2
@@ -57,7 +57,7 @@ def render(
     shapes = lay.shapes
     draw_surfaces(cv, lay, marks)
     kinds = {b.name: called(text, b.name) for b in model.scene.bodies}
-    draw_bodies(cv, lay, names, marks, links, kinds)
+    draw_bodies(cv, lay, names, marks, links, kinds, sheet_names(model.scene, text))
     draw_bearings(cv, lay, model)
     draw_threads(cv, lay, model)
     draw_springs(cv, lay, marks)

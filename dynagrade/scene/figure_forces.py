@@ -4,7 +4,7 @@ its body, a turn about its axle or, for a body on a circle, about the pivot)."""
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 from dynagrade.scene.connections import Circle, Rolls, Slides
 from dynagrade.scene.figure import BOX, Layout, Pt, Shape
@@ -49,6 +49,7 @@ def draw_forces(cv: Canvas, lay: Layout, marks: Marks) -> None:
         assert best is not None
         _, mid, a0, a1 = best
         cv.add("couple", name, arc(c, r, a0, a1, 1.3, tip=True), arc_points(c, r, a0, a1))
+        marks.couples.append((c, mid))
         marks.put(1, Label(add(c, (math.cos(mid), math.sin(mid)), r + 2), text, name, dist=4,
                             prefer=(math.cos(mid), math.sin(mid))))  # fmt: skip
 
@@ -90,7 +91,8 @@ def draw_coordinates(cv: Canvas, lay: Layout, model: Model, marks: Marks) -> Non
                                prefer=(math.cos(a1), math.sin(a1))))  # fmt: skip
         else:
             r = max(sh.radius if sh.kind == "circle" else 0.0, 12.0) + 22
-            mid = _free_arc(cv, sh.centre, r, lay.shapes)
+            taken = [m for at, m in marks.couples if math.dist(at, sh.centre) < 1.0]
+            mid = _free_arc(cv, sh.centre, r, lay.shapes, taken)
             a0, a1 = mid + 0.6, mid - 0.6  # counter-clockwise as seen: SVG angle decreasing
             cv.add("coordinate", coord, arc(sh.centre, r, a0, a1, 1.1, tip=True),
                    arc_points(sh.centre, r, a0, a1))  # fmt: skip
@@ -99,12 +101,18 @@ def draw_coordinates(cv: Canvas, lay: Layout, model: Model, marks: Marks) -> Non
                                 prefer=(math.cos(a1), math.sin(a1))))  # fmt: skip
 
 
-def _free_arc(cv: Canvas, c: Pt, r: float, shapes: Mapping[str, Shape]) -> float:
+def _free_arc(cv: Canvas, c: Pt, r: float, shapes: Mapping[str, Shape],
+              taken: Sequence[float] = ()) -> float:  # fmt: skip
+    """Return the middle (SVG angle) of the arc of radius r about c that comes least near the
+    drawn lines and other wheels, and off the side of a couple's arc about c (``taken``, their
+    middles): a turn drawn alongside its couple, 11 px apart, reads as one crowded double arc."""
     best = None
-    for deg in (-60, -120, 60, 120, -30, -150, 30, 150):
-        mid = math.radians(deg)
+    options = [math.radians(d) for d in (-60, -120, 60, 120, -30, -150, 30, 150, -90, 90)]
+    apart = [m for m in options
+             if all(abs((m - t + math.pi) % (2 * math.pi) - math.pi) > 1.6 for t in taken)]  # fmt: skip
+    for mid in apart or options:
         segs = arc_points(c, r, mid - 0.6, mid + 0.6)
-        trouble = sum(1 for s in segs for o in cv.lines if seg_dist(s[0], *o) < 10)
+        trouble = sum(1 for s in segs for o in cv.lines if seg_dist(s[0], *o) < 12)
         trouble += sum(1 for sh in shapes.values() if sh.kind == "circle" and sh.centre != c
                        for s in segs if math.dist(s[0], sh.centre) < sh.radius + 3)  # fmt: skip
         if best is None or trouble < best[0]:

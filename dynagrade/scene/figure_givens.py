@@ -11,7 +11,7 @@ import sympy as sp
 
 from dynagrade.scene.connections import Carried, Circle, CrankSlider, Gear, Rolls, Slides, Thread
 from dynagrade.scene.expressions import angle, value
-from dynagrade.scene.figure import Layout, Pt, _point
+from dynagrade.scene.figure import Layout, Pt, _edge, _point
 from dynagrade.scene.figure_marks import Label, Marks, room
 from dynagrade.scene.figure_names import geometric_parameters
 from dynagrade.scene.figure_svg import (
@@ -27,6 +27,9 @@ from dynagrade.scene.figure_svg import (
 )
 from dynagrade.scene.forces import BrakeShoe
 from dynagrade.scene.model import Model
+
+ANGULAR = {"deg", "rad", "°"}
+"""The units of a parameter :func:`_angle` marks as an arc."""
 
 
 def _same(expr: object, name: str) -> bool:
@@ -65,6 +68,9 @@ def draw_givens(cv: Canvas, lay: Layout, model: Model, values: Mapping[str, floa
     drawn_len: dict[str, list[float]] = {}
     for pname in geometric_parameters(scene):
         if pname in done:
+            continue
+        if pname in marks.named:  # a crank's label names it ("OA"): at most a dimension line
+            _length(cv, lay, model, pname, marks, True)
             continue
         # an exact radius or length first ("OA" is the crank, not the hub of radius OA/8)
         exact = _radius(cv, lay, rims, pname, marks, drawn_r, True, drawn_len) or _length(
@@ -188,8 +194,8 @@ def _length(cv: Canvas, lay: Layout, model: Model, pname: str, marks: Marks, exa
             + line(add(pa, u, 6), add(pb, u, -6), 0.8) + head(pa, (-u[0], -u[1]), 6.0)
             + head(pb, u, 6.0))  # fmt: skip
     cv.add("dimension", pname, svg, [(pa, pb)])
-    if pname in lay.shapes:
-        return True  # the rod's own label ("AB") names its length
+    if pname in lay.shapes or pname in marks.named:
+        return True  # the rod's own label ("AB"), or the crank's ("OA"), names its length
     text = pretty(pname) if _same(expr, pname) else pretty_expr(expr) or pname
     marks.put(4, Label(((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2), text, pname, dist=4,
                         prefer=v))  # fmt: skip
@@ -219,7 +225,9 @@ def _position(cv: Canvas, lay: Layout, model: Model, pname: str, marks: Marks) -
             off = 22.0
             pa, pb = add(start, v, off), add(end, v, off)
             u = unit(pa, pb)
-            body_svg = (line(start, add(pa, v, 4), 0.6, "2 2") + line(end, add(pb, v, 4), 0.6)
+            sh = lay.shapes[body]  # the extension line starts at a box's edge, clear of its number
+            foot = _edge(sh, end, add(end, v, 100)) if sh.kind in ("box", "hull") else end
+            body_svg = (line(start, add(pa, v, 4), 0.6, "2 2") + line(foot, add(pb, v, 4), 0.6)
                         + line(add(pa, u, 6), add(pb, u, -6), 0.8) + head(pa, (-u[0], -u[1]), 6.0)
                         + head(pb, u, 6.0))  # fmt: skip
             cv.add("dimension", pname, body_svg, [(pa, pb)])
@@ -246,7 +254,10 @@ def _link_spans(lay: Layout, model: Model, want: float, pname: str) -> list[tupl
 def _angle(cv: Canvas, lay: Layout, model: Model, pname: str, marks: Marks) -> bool:
     """Draw an angle given as an arc from its reference direction at the point it turns: a
     direction ``a0 ± α`` (degrees) is marked from the ray a0, a point at (l cos α, l sin α)
-    from the level through the origin."""
+    from the level through the origin.  Only an angle (deg, rad): a length that places a
+    point (r in x = r cos α) is no angle, and an arc labelled r reads as one."""
+    if model.scene.parameters.get(pname, "").strip() not in ANGULAR:
+        return False
     ev, sym = lay.ev, model.symbols
     cases: list[tuple[Pt, object]] = []
     for c in model.scene.connections:

@@ -31,6 +31,10 @@ class Marks:
 
     queue: list[tuple[int, Label]] = field(default_factory=list)
     unplaced: list[str] = field(default_factory=list)
+    named: set[str] = field(default_factory=set)
+    """Givens a body's own label already prints (a crank labelled OA): no second text."""
+    couples: list[tuple[Pt, float]] = field(default_factory=list)
+    """The couples' arcs drawn: centre and middle (SVG angle), for a turn to keep away from."""
 
     def put(self, rank: int, lab: Label) -> None:
         self.queue.append((rank, lab))

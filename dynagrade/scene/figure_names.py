@@ -6,7 +6,8 @@
   angles), never a radius of gyration, a coefficient or a force;
 * the letters of forces as the sheet writes them: ``m4*g`` is the weight G4, ``P`` is P;
 * what the text calls a body ("rod 6", "heavy thread 3", "cart 2"), where the scene alone does
-  not say how it looks.
+  not say how it looks, and the bodies it names by their points, never by number ("the crank
+  OA" of crank 1).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import re
 
 import sympy as sp
 
-from dynagrade.scene.connections import Carried, Rolls, Slides, Thread
+from dynagrade.scene.connections import Carried, CrankSlider, Fixed, Rolls, Slides, Thread
 from dynagrade.scene.model import Scene
 
 POINT = re.compile(r"^(?:[ABCDEKO]\d*)+$")
@@ -76,6 +77,24 @@ def geometric_parameters(scene: Scene) -> list[str]:
             used |= _names(getattr(f, key, None))
     units = scene.parameters
     return [n for n in units if n in used and units[n].strip() in GEOMETRIC_UNITS]
+
+
+def sheet_names(scene: Scene, text: str) -> dict[str, str]:
+    """Return the bodies the text calls by their points instead of their number: the hub "1" on
+    the fixed axle O of "the crank OA" when the text never says "1" and OA is a given (or a
+    body) of the scene.  The figure labels such a body by that name (and its length once)."""
+    crank = re.search(r"\b(?:crank|lever)\s+((?:[ABCDEKO]\d*){2})\b", text)
+    if crank is None or not (crank[1] in scene.parameters
+                             or any(b.name == crank[1] for b in scene.bodies)):  # fmt: skip
+        return {}
+    fixed = {c.body for c in scene.connections if isinstance(c, Fixed)}
+    cranks = {c.crank for c in scene.connections if isinstance(c, CrankSlider)}
+    out: dict[str, str] = {}
+    for b in scene.bodies:
+        own = re.search(rf"(?<![\w.,]){re.escape(b.name)}(?![\w.,])", text)
+        if b.name.isdigit() and own is None and b.name in fixed and (b.name in cranks or not out):
+            out = {b.name: crank[1]}  # one crank: the crank-slider's, else the one fixed hub
+    return out
 
 
 def force_letter(magnitude: object) -> tuple[str, str]:

@@ -69,8 +69,10 @@ def _incline(cv: Canvas, s: object, marks: Marks) -> None:
 
 
 def draw_bearings(cv: Canvas, lay: Layout, model: Model) -> None:
-    """Draw each fixed axle as a bearing outside the largest wheel on it, linked to its centre."""
+    """Draw each fixed axle as a bearing outside the largest wheel on it, linked to its centre,
+    clear of the threads and springs drawn after it."""
     still = still_wheels(lay)
+    ahead = Canvas(cv.width, cv.height, lines=[*cv.lines, *_later_lines(lay)])
     centres: dict[tuple[float, float], list[str]] = {}
     for conn in model.scene.connections:
         if isinstance(conn, Fixed) and conn.body not in still:
@@ -93,8 +95,10 @@ def draw_bearings(cv: Canvas, lay: Layout, model: Model) -> None:
             body += "".join(line(a, b, 1.6) for a, b in strut)
             cv.add("support", "axle-" + "-".join(bodies), body,
                    [(apex, b1), (apex, b2), (b1, b2), *strut])  # fmt: skip
+            ahead.lines += [(apex, b1), (apex, b2), (b1, b2), *strut]
             continue
-        d = free_dir(cv, c, r, lay.shapes, dirs=DIRS8, reach=22.0)
+        r, dirs = _outside_ring(lay, c, r, bodies)
+        d = free_dir(ahead, c, r, lay.shapes, dirs=dirs, reach=22.0)
         v = (-d[1], d[0])
         apex = add(c, d, r + 2 if r else 0.0)
         base = add(apex, d, 16)
@@ -104,12 +108,18 @@ def draw_bearings(cv: Canvas, lay: Layout, model: Model) -> None:
         body += hatch(h1, h2, d)
         strut = [(c, apex)] if r else []
         body += "".join(line(a, b, 1.6) for a, b in strut)
-        cv.add("support", "axle-" + "-".join(bodies), body,
-               [(apex, b1), (apex, b2), (b1, b2), (h1, h2), (add(h1, d, 6), add(h2, d, 6)),
-                *strut])  # fmt: skip
+        drawn = [(apex, b1), (apex, b2), (b1, b2), (h1, h2), (add(h1, d, 6), add(h2, d, 6)),
+                 *strut]  # fmt: skip
+        cv.add("support", "axle-" + "-".join(bodies), body, drawn)
+        ahead.lines += drawn
     for conn in model.scene.connections:
         if isinstance(conn, Circle):
-            _hinge(cv, lay, conn.body)
+            _hinge(cv, ahead, lay, conn.body)
+
+
+def _later_lines(lay: Layout) -> list[tuple[Pt, Pt]]:
+    """Return the threads and springs (px) as straight lines: drawn later, kept clear now."""
+    return [(a, b) for _, _, a, b in lay.segments] + [(a, b) for a, b, *_ in lay.springs]
 
 
 def _outside_ring(lay: Layout, c: Pt, r: float, bodies: list[str]) -> tuple[float, list[Pt]]:
@@ -129,7 +139,7 @@ def _outside_ring(lay: Layout, c: Pt, r: float, bodies: list[str]) -> tuple[floa
     return ring + 7.0, clear or BEARING_DIRS
 
 
-def _hinge(cv: Canvas, lay: Layout, body: str) -> None:
+def _hinge(cv: Canvas, ahead: Canvas, lay: Layout, body: str) -> None:
     r"""Draw the fixed pivot of a body on a circle: a hinge on a hatched base, away from the
     body where there is room::
 
@@ -141,7 +151,7 @@ def _hinge(cv: Canvas, lay: Layout, body: str) -> None:
     """
     c = lay.px(lay.world.pivots[body])
     away = unit(lay.shapes[body].centre, c)
-    d = free_dir(cv, c, 4.0, lay.shapes, dirs=[away, *DIRS8], reach=22.0)
+    d = free_dir(ahead, c, 4.0, lay.shapes, dirs=[away, *BEARING_DIRS], reach=22.0)
     v = (-d[1], d[0])
     base = add(c, d, 16)
     b1, b2 = add(base, v, -9), add(base, v, 9)
