@@ -77,7 +77,8 @@ def test_no_label_crosses_a_line(task: str, variant: str) -> None:
 )
 def test_figure_is_deterministic(task: str, variant: str) -> None:
     t = get_task(task)
-    assert t.figure(t.load(variant)) == figure(task, variant)[0]
+    # Drawn anew by the task module itself: the cached figure would be compared with itself.
+    assert t.inner.figure(t.load(variant)) == figure(task, variant)[0]
 
 
 @pytest.mark.parametrize(("task", "variant"), [("8.2", "5"), ("8.6", "5")])
