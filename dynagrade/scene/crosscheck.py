@@ -22,6 +22,9 @@ The result is returned in the engine's plain symbols (``model.q``, ``model.qd``)
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
+import numpy as np
 import sympy as sp
 import sympy.physics.mechanics as me
 
@@ -34,6 +37,7 @@ from dynagrade.scene.forces import (
     Push,
     RollingFriction,
     Spring,
+    TorsionSpring,
     Viscous,
 )
 from dynagrade.scene.model import G, Model
@@ -152,7 +156,7 @@ def _loads(
             else:
                 magnitude = value(force.delta, syms, where) * normal
                 loads.append((frame, -magnitude * _sign(spin, sense) * frame_n.z))
-        elif isinstance(force, Spring):
+        elif isinstance(force, (Spring, TorsionSpring)):
             continue  # conservative: in the potential (_springs)
         else:  # pragma: no cover - a new force kind must be added here too
             raise TypeError(f"{where}: no mechanics load for {type(force).__name__}")
@@ -169,15 +173,26 @@ def _carrier(model: Model, body: str) -> str | None:
 def _springs(model: Model, points: dict[str, me.Point], frames: dict[str, me.ReferenceFrame],
              origin: me.Point, frame_n: me.ReferenceFrame,
              to_t: dict[sp.Symbol, sp.Expr]) -> sp.Expr:  # fmt: skip
-    """Return the springs' potential from mechanics' own point positions: c((f+λ)² − f²)/2 with
-    λ the displacement of the spring's end along its fixed direction (see ``forces.Spring``).
+    """Return the springs' potential c((f+λ)² − f²)/2 from mechanics' own points and frames.
+
+    A linear spring's λ is the displacement of its end along its fixed direction (see
+    ``forces.Spring``); a torsion spring's λ is the angle its body's frame has turned from the
+    drawing relative to the frame of ``to`` (or N), read off the frames' direction cosines::
+
+        twist = atan2(B.x · A.y, B.x · A.x) − (the same in the drawing)     A: ``to``'s frame or N
 
     The static extensions are the engine's (they come from equilibrium or the data)."""
     out = sp.Integer(0)
     statics = model.static_extensions
     zero = {v: 0 for v in to_t.values()}
-    for spring in model.springs:
+    for spring in model.elastic:
         where = f"spring {spring.name!r}"
+        if isinstance(spring, TorsionSpring):
+            lam = _twist(frames[spring.body], frames[spring.to] if spring.to else frame_n, zero)
+            c = value(spring.c, model.symbols, where)
+            f = sp.sympify(statics[spring.name])
+            out += c * ((f + lam) ** 2 - f**2) / 2
+            continue
         a = angle(spring.angle, model.symbols, where)
         e = sp.cos(a) * frame_n.x + sp.sin(a) * frame_n.y
 
@@ -200,6 +215,13 @@ def _springs(model: Model, points: dict[str, me.Point], frames: dict[str, me.Ref
     return out
 
 
+def _twist(body: me.ReferenceFrame, ground: me.ReferenceFrame, zero: dict) -> sp.Expr:  # type: ignore[type-arg]
+    """Return the counter-clockwise angle ``body`` has turned relative to ``ground`` since the
+    drawing (planar frames about z), from the direction cosines alone."""
+    turned = sp.atan2(body.x.dot(ground.y), body.x.dot(ground.x))
+    return turned - turned.subs(zero)
+
+
 def _sign(rate: sp.Expr, sense: dict[sp.Expr, float]) -> sp.Expr:
     """Return the sign of a velocity (linear in q') for the motion in the given sense."""
     return sp.sign(sp.expand(rate).subs(sense))
@@ -211,3 +233,31 @@ def _line(model: Model, body: str, where: str) -> sp.Expr:
         if isinstance(conn, (Slides, Rolls)) and conn.body == body:
             return angle(conn.angle, model.symbols, where)
     raise ValueError(f"{where}: body {body} does not move along a line; give normal explicitly")
+
+
+def largest_gap(
+    model: Model,
+    values: Mapping[str, float],
+    states: Sequence[Sequence[float]],
+    direction: tuple[float, ...] | None = None,
+) -> float:
+    """Return the largest relative gap between the engine's ``A q'' = rhs`` and mechanics'
+    ``M q'' = forcing`` at the given states ``(q..., q'...)`` and parameter values (SI, by
+    name): |ours − theirs| over the entries of A and of rhs, each scaled by the largest entry
+    of its matrix over all the states (a rest state's rhs is zero up to round-off)."""
+    from dynagrade.scene.lagrange import equations_of_motion
+
+    eom = equations_of_motion(model, direction)
+    mass, forcing = lagrange_with_mechanics(model, direction)
+    subs = {model.symbols[k]: v for k, v in values.items() if k in model.symbols}
+    worst = 0.0
+    for ours, theirs in ((eom.mass, mass), (eom.rhs, forcing)):
+        pairs = []
+        for state in states:
+            at = subs | dict(zip((*model.q, *model.qd), state, strict=True))
+            pairs.append([np.array(sp.Matrix(m).xreplace(at).evalf(30), dtype=float)
+                          for m in (ours, theirs)])  # fmt: skip
+        scale = max(float(np.abs(m).max()) for pair in pairs for m in pair)
+        if scale > 0:
+            worst = max(worst, *(float(np.abs(a - b).max()) / scale for a, b in pairs))
+    return worst
