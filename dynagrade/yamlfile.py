@@ -11,11 +11,31 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import yaml
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel, Field, ValidationError
+
+from dynagrade.models import Record
 
 R = TypeVar("R", bound=BaseModel)
 Marks = dict[tuple[str | int, ...], int]
 """Line (1-based) of each key or item, by its path from the top of the document."""
+
+
+class Doubt(Record):
+    """A doubt about one cell of a transcribed row (``column: row`` for the whole row)."""
+
+    column: str
+    text: str
+
+
+class TableRow(Record):
+    """What every row of a task's ``table.yaml`` may carry besides its columns: the
+    transcription's notes, which only the instructor reads.  Any other key is an error (a
+    misspelled column must never be read as "not given")."""
+
+    doubts: tuple[Doubt | str, ...] = ()
+    corrections: dict[str, str] = Field(default_factory=dict)
+    """OCR corrections by column: what was printed and why it was read otherwise."""
+    notes: str | None = None
 
 
 def read(path: Path) -> tuple[Any, Marks]:

@@ -65,11 +65,9 @@ def schemes(directory: Path = VARIANTS_DIR) -> dict[str, Scheme]:
 
 def load_scene(path: Path, directory: Path = VARIANTS_DIR) -> Scene:
     """Read and validate a variant file; attach its scheme."""
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        variant = Variant.model_validate(data)
-    except (OSError, yaml.YAMLError, ValueError) as exc:
-        raise ValueError(f"{path}: {describe_validation(exc)}") from exc
+    from dynagrade.yamlfile import load
+
+    variant = load(path, Variant)  # an error names the file, the line and the key
     known = schemes(directory)
     if variant.scheme not in known:
         raise ValueError(

@@ -21,6 +21,7 @@ from dynagrade.constants import MASS_UNIT_KG
 from dynagrade.models import Record, Tolerance
 from dynagrade.resources import variants_dir
 from dynagrade.scene.model import Scene as EngineScene
+from dynagrade.yamlfile import TableRow
 
 VARIANTS_DIR = variants_dir("8.2")
 COLUMNS = ("m1", "m2", "m3", "m4", "R2", "R3", "i2", "i3", "alpha", "beta", "f", "delta", "s")
@@ -29,10 +30,9 @@ EXAMPLE_COLUMNS = ("m5", "r2", "r3", "R5", "l")
 CM = ("R2", "R3", "i2", "i3", "delta", "r2", "r3", "R5", "l")
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 1, as transcribed (``None`` = not given)."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     m1: str | None = None
     m2: str | None = None
@@ -47,7 +47,6 @@ class Row(Record):
     f: str | None = None
     delta: str | None = None
     s: str | None = None
-    notes: str | None = None
     m5: str | None = None
     r2: float | None = None
     r3: float | None = None

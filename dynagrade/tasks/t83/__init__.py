@@ -60,6 +60,7 @@ from dynagrade.tasks.common import (
 from dynagrade.tasks.sheet_text import ASSUMED_NOTE, answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Assumed
+from dynagrade.yamlfile import TableRow
 
 VARIANTS_DIR = variants_dir("8.3")
 STEP = 1e-4
@@ -76,10 +77,9 @@ TO_SI = {"Q": 1.0, "P": 1.0, "M": 1.0, "c": 100.0, "h": 0.01}
 """Factor from the table's unit to SI (c: N/cm -> N/m, h: cm -> m)."""
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 2 (``None`` = not given); lengths in cm, ``angles`` in degrees."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     dimensions: dict[str, str] = Field(default_factory=dict)
     relations: dict[str, str] = Field(default_factory=dict)
@@ -103,7 +103,6 @@ class Row(Record):
     spring: Literal["compressed", "stretched"] | None = None
     neglect_weight: tuple[str, ...] = ()
     P_is_weight: bool = False
-    notes: str | None = None
 
 
 class Variant(Record):

@@ -12,23 +12,20 @@ import functools
 from fractions import Fraction
 from pathlib import Path
 
-import yaml
-
 from dynagrade.constants import MASS_UNIT_KG
 from dynagrade.constants import g as G_SI
 from dynagrade.expr import parse
-from dynagrade.models import Record
 from dynagrade.resources import variants_dir
 from dynagrade.tasks.common import resolve
 from dynagrade.tasks.t82.scene import Variant
+from dynagrade.yamlfile import TableRow, load_rows
 
 VARIANTS_DIR = variants_dir("8.4")
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 3 (``None`` = not given)."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     G1: str | None = None
     G2: str | None = None
@@ -46,8 +43,7 @@ class Row(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 3 by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    return load_rows(directory / "table.yaml", Row)  # errors name the file, line and key
 
 
 def _fraction(text: str) -> float:

@@ -22,7 +22,6 @@ from dynagrade.models import (
     DerivationStep,
     ExpressionAnswer,
     QuantityAnswer,
-    Record,
     SheetData,
     Tolerance,
 )
@@ -40,16 +39,16 @@ from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Coordinate, Variant, load_variant
+from dynagrade.yamlfile import TableRow
 
 VARIANTS_DIR = variants_dir("8.5")
 STEP = 1e-4
 PERIODS_SAMPLED = 3
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 4 (``None`` = not given)."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     l: str | None = None  # noqa: E741  (the book's symbol for the rod length)
     ix: str | None = None

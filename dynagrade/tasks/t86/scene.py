@@ -24,6 +24,7 @@ from dynagrade.scene.expressions import value
 from dynagrade.scene.model import Model
 from dynagrade.scene.model import Scene as EngineScene
 from dynagrade.tasks.common import load_record
+from dynagrade.yamlfile import TableRow, load_rows
 
 VARIANTS_DIR = variants_dir("8.6")
 MASSES = ("m1", "m2", "m3", "m4", "m5", "m6", "m7")
@@ -37,10 +38,9 @@ INITIAL_NAMES = {"x0": "x0", "ξ0": "xi0", "ẋ0": "xdot0", "ξ̇0": "xidot0", "
 ANGULAR = ("phi", "phi1", "phi2")
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 5 as transcribed (``None`` = not given)."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     m1: str | None = None
     m2: str | None = None
@@ -63,6 +63,8 @@ class Row(Record):
     qdot20: str
     supplementary: str | None = None
     supplementary_parsed: dict[str, str] | None = None
+    supplementary_resolved: str | None = None
+    """A "the same" (ditto) note resolved to the note it repeats (read in ``supplementary_parsed``)."""
 
     def coordinates(self) -> tuple[str, str]:
         """Return the typed names of the recommended coordinates (``xi`` for ξ)."""
@@ -120,8 +122,7 @@ class Variant(Record):
 @functools.cache
 def table(directory: Path = VARIANTS_DIR) -> dict[str, Row]:
     """Load Table 5 by variant id."""
-    data = yaml.safe_load((directory / "table.yaml").read_text(encoding="utf-8"))
-    return {str(r["variant"]): Row.model_validate(r) for r in data["rows"]}
+    return load_rows(directory / "table.yaml", Row)  # errors name the file, line and key
 
 
 @functools.cache
