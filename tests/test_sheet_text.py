@@ -236,3 +236,154 @@ def test_typesetting(code: str, textbook_html: str) -> None:
 def test_unbalanced_backticks_are_an_error() -> None:
     with pytest.raises(ValueError, match="backticks"):
         textbook("a `b")
+
+
+# --------------------------------------------------------------------------- every given on the sheet
+
+SHOWN_AS = {"alpha": "α", "beta": "β", "delta": "δ", "m345": "m3/m4/m5", "ix": "i_x",
+            "ix_prime": "i'_x", "ydot0": "ẏ0", "R_over_r": "R/r"}  # fmt: skip
+"""The sheet's symbol of a column whose name is not the symbol."""
+DERIVED = {"8.4": {"m1": "G1", "m2": "G2", "m3": "G3", "m4": "G4", "i2": "i2x", "i3": "i3x"}}
+"""Scene parameters a task computes from one column (the mass from the weight G_k = m_k g)."""
+
+
+def declared_givens(task: str, scene: object) -> list[str]:
+    """Return every given the variant's data declare: the row's columns (8.1: the file's
+    ``given``), 8.3's dimensions, relations, angles and ``quantities``, 8.4's and 8.6's parsed
+    supplementary relations, and the assumed values that change an answer."""
+    from dynagrade.tasks import t83, t85
+    from dynagrade.tasks.t82.scene import COLUMNS, EXAMPLE_COLUMNS
+    from dynagrade.tasks.t86.scene import GYRATIONS
+
+    if task == "8.1":
+        return list(scene.variant.given)  # type: ignore[attr-defined]
+    variant, row = _variant_and_row(task, scene)
+    flagged = [n for n, a in variant.assumed.items() if a.changes_answer]
+    if task == "8.2":
+        cols = [c for c in (*COLUMNS, *EXAMPLE_COLUMNS) if getattr(row, c) is not None]
+    elif task == "8.3":
+        cols = [n for n in t83.givens(row) if n != row.determine]
+    elif task == "8.4":
+        cols = [c for c in ("G1", "G2", "G3", "G4", "R_over_r", "i2x", "i3x", "f", "P")
+                if getattr(row, c) is not None] + list(row.supplementary_parsed or {})  # fmt: skip
+    elif task == "8.5":
+        cols = t85.givens(row) + [c for c in ("y0", "ydot0") if getattr(row, c) is not None]
+    else:  # f, b = "0": the sheet says there is none
+        cols = [c for c in ("m1", "m2", "m3", "m4", "m5", "m6", "m7", *GYRATIONS, "f", "b")
+                if getattr(row, c) not in (None, "0")]  # fmt: skip
+        cols += [*(row.P or []), *(row.M or []), *(row.supplementary_parsed or {})]
+    return cols + flagged
+
+
+def relation_names(task: str, scene: object) -> set[str]:
+    """Return the names 8.4's and 8.6's supplementary notes relate (``i4x = i3x``, ``m6 = m5``):
+    the sheet may state them in words, in the data, the picture or the assumptions."""
+    if task not in ("8.4", "8.6"):
+        return set()
+    _, row = _variant_and_row(task, scene)
+    return set(row.supplementary_parsed or {})
+
+
+def _variant_and_row(task: str, path: object):  # type: ignore[no-untyped-def]
+    inner = tasks()[task].inner
+    variant, _ = inner.hooks.model(path)
+    return variant, inner.hooks.table(path.parent)[variant.variant]  # type: ignore[attr-defined]
+
+
+def unseen(
+    task: str, names: list[str], data: SheetData, relations: frozenset[str] | set[str] = frozenset()
+) -> list[str]:
+    """Return the names a student cannot find on the sheet: not a data row's symbol, nor a
+    word of a data row's text (8.6's "Constant forces: P"); a related name (``relations``)
+    may also be stated in the picture or the assumptions (8.6's "equal masses m6 = m5")."""
+    from dynagrade.tasks.t81.scene import QUANTITIES
+
+    symbols = {r.symbol for r in data.data}
+    words = set(re.findall(r"[\w']+", " ".join(f"{r.symbol} {r.text}" for r in data.data)))
+    prose = set(re.findall(r"[\w']+", " ".join([data.picture, *data.assumptions])))
+    out = []
+    for name in names:
+        forms = {name, SHOWN_AS.get(name, name)}
+        if task == "8.1" and name in QUANTITIES:
+            forms.add(QUANTITIES[name].label)
+        if name in relations:
+            forms |= {f"{name}x"}  # 8.4's i4 is related as i4x
+            if forms & (words | prose):
+                continue
+        if not (forms & symbols or forms & words):
+            out.append(name)
+    return out
+
+
+def test_every_declared_given_is_on_the_sheet(sheets: list[Rendered]) -> None:
+    """The row's columns (8.2's worked example: its roller, step radii and rod too), 8.3's
+    ``quantities`` and the assumed values that change an answer: each is printed."""
+    missing = {}
+    for s in sheets:
+        task = tasks()[s.task]
+        scene = task.load(s.variant)
+        names = declared_givens(s.task, scene)
+        if gone := unseen(s.task, names, s.data, relation_names(s.task, scene)):
+            missing[(s.task, s.variant)] = gone
+    assert not missing
+
+
+def unseen_letters(path: object, data: SheetData) -> list[str]:
+    """Return the letters of an 8.6 key (its answers' parameters) that the sheet does not state:
+    in its data (the table's symbol of an initial value, ``ẋ0`` for ``xdot0``; ``m`` in the
+    masses 2m), its picture or its assumptions ("disks of radius r")."""
+    from dynagrade.tasks.t86.scene import INITIAL_NAMES
+
+    shown = {typed: table for table, typed in INITIAL_NAMES.items()}
+    key = tasks()["8.6"].answer_key(path)
+    letters = {p for a in key.answers.values() for p in getattr(a, "parameters", {})} - {"g"}
+    text = " ".join([*(f"{r.symbol} {r.text}" for r in data.data), data.picture, *data.assumptions])
+    masses = any(r.symbol.startswith("m") for r in data.data)
+    return [n for n in sorted(letters)
+            if not (re.search(rf"(?<![\w]){re.escape(shown.get(n, n))}(?![\w])", text)
+                    or (n == "m" and masses))]  # fmt: skip
+
+
+def test_every_parameter_comes_from_a_given(sheets: list[Rendered]) -> None:
+    """Every parameter of a scene (8.2-8.6) is a declared given, an assumed value (one that
+    cancels stays off the sheet: tests/test_assumed.py shows it cancels), a relation the sheet
+    prints, the unknown, or computed from one column (DERIVED); 8.6's answers are in letters, so
+    every letter of its key is on the sheet."""
+    orphans = {}
+    for s in sheets:
+        if s.task == "8.1":
+            continue
+        inner = tasks()[s.task].inner
+        path = inner.load(s.variant)
+        variant, model = inner.hooks.model(path)
+        row = inner.hooks.table(path.parent)[variant.variant]
+        if s.task == "8.6":
+            if gone := unseen_letters(path, s.data):
+                orphans[(s.task, s.variant)] = gone
+            continue
+        known = set(declared_givens(s.task, path)) | set(variant.assumed) | {"g"}
+        known |= set(getattr(row, "relations", None) or {})
+        known |= {getattr(row, "determine", "")} | set(DERIVED.get(s.task, {}))
+        if rest := sorted(set(model.scene.parameters) - known):
+            orphans[(s.task, s.variant)] = rest
+    assert not orphans
+
+
+def test_authored_83_quantities_are_on_the_sheet() -> None:
+    """The screw press of tests/scenes/screw83 gives its lead p as a quantity (6.283185307e-9
+    m): the sheet prints it as 6.283185307·10⁻⁹ m, with the handle r and the load Q."""
+    from pathlib import Path
+
+    task = tasks()["8.3"]
+    path = Path(__file__).parent / "scenes" / "screw83" / "handle.yaml"
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(task.inner, "figure", lambda scene: STUB_SVG)
+        data = task.inner.sheet_data(path)
+    rows = {r.symbol: r.text for r in data.data}
+    assert rows["p"] == "6.283185307·10⁻⁹ m"
+    assert rows["r"] == "25 cm" and rows["Q"] == "10000 N"
+    assert not unseen("8.3", declared_givens("8.3", path), data)
+    html = render_sheet(data, student_id=STUDENT.id, student_name=STUDENT.name,
+                        answer_template="", fmt="html", figure_file="f.svg",
+                        answer_file="a.yaml")  # fmt: skip
+    assert "6.283185307·10⁻⁹ m" in html

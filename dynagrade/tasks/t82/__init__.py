@@ -16,7 +16,13 @@ from dynagrade.models import (
 )
 from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
 from dynagrade.tasks.sheet_text import answer_help, assumed_rows
-from dynagrade.tasks.t82.scene import VARIANTS_DIR, load_variant, table
+from dynagrade.tasks.t82.scene import (
+    COLUMNS,
+    EXAMPLE_COLUMNS,
+    VARIANTS_DIR,
+    load_variant,
+    table,
+)
 
 ASKED = {
     "v1": ("v1", "velocity of body 1 when it has travelled s", "m/s"),
@@ -31,6 +37,10 @@ UNITS = {
     "beta": "°",
     "delta": "cm",
     "s": "m",
+    "r2": "cm",
+    "r3": "cm",
+    "R5": "cm",
+    "l": "cm",
 }
 
 
@@ -71,21 +81,7 @@ class Task82(EngineTask):
         variant = load_variant(scene)
         row = table(scene.parent)[variant.variant]
         data = []
-        for name in (
-            "m1",
-            "m2",
-            "m3",
-            "m4",
-            "R2",
-            "R3",
-            "i2",
-            "i3",
-            "alpha",
-            "beta",
-            "f",
-            "delta",
-            "s",
-        ):
+        for name in (*COLUMNS, *EXAMPLE_COLUMNS):  # the worked example's own columns too
             raw = getattr(row, name)
             if raw is None:
                 continue

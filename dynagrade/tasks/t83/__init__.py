@@ -16,6 +16,7 @@ compression (``static_extension: -h``) or extension (``static_extension: h``) th
 from __future__ import annotations
 
 import functools
+import re
 from pathlib import Path
 from typing import Any, Literal
 
@@ -340,6 +341,7 @@ class Task83(EngineTask):
         data += [DataRow(symbol=k, text=f"{v}°") for k, v in row.angles.items()]
         data += [DataRow(symbol=n, text=f"{_number(getattr(row, n))} {_dot(UNITS[n])}")
                  for n in FORCES if getattr(row, n) is not None]  # fmt: skip
+        data += [DataRow(symbol=n, text=quantity_text(text)) for n, text in row.quantities.items()]
         assumed, notes = assumed_rows(variant.assumed)
         data += assumed
         plane = ("The mechanism lies in a vertical plane: the weights do work." if row.vertical
@@ -486,6 +488,25 @@ def _number(value: object) -> str:
     if isinstance(value, float) and value.is_integer():
         return str(int(value))
     return str(value)
+
+
+SUPERSCRIPT = str.maketrans("-+0123456789", "⁻⁺⁰¹²³⁴⁵⁶⁷⁸⁹")
+_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+))(?:[eE]([-+]?\d+))?\s*(.*?)\s*$")
+
+
+def quantity_text(text: str) -> str:
+    """Print a given of ``quantities`` as a textbook does: ``6.28e-9 m`` as 6.28·10⁻⁹ m,
+    ``2 N*m`` as 2 N·m (the number as the author wrote it, never rounded)."""
+    match = _NUMBER.match(str(text).replace(",", "."))
+    if match is None:
+        return _dot(str(text))
+    mantissa, exponent, unit = match.groups()
+    number = (
+        mantissa
+        if exponent is None
+        else f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
+    )
+    return f"{number} {_dot(unit)}".strip()
 
 
 def _dot(text: str) -> str:
