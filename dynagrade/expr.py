@@ -16,7 +16,7 @@ import ast
 import math
 import operator
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -540,6 +540,41 @@ _FROM_SYMPY_FUNCTIONS: dict[type, str] = {
 }
 
 
+def tidy_number(value: float, ulps: int = 4) -> sympy.Number:
+    """Return a computed coefficient as a textbook prints it: an integer when it is one to
+    within a few units in the last place (``0.9999999999999999`` → 1), else the shortest
+    decimal that is the same number to that precision (``0.09809999999999998`` → 0.0981)."""
+    if not math.isfinite(value):
+        raise ValueError(f"cannot print {value}")
+    close = ulps * math.ulp(value) if value else 0.0
+    if abs(value - round(value)) <= close:
+        return sympy.Integer(round(value))
+    for digits in range(1, 18):
+        text = f"{value:.{digits}g}"
+        if abs(float(text) - value) <= close:
+            return sympy.Float(text)
+    return sympy.Float(repr(value))
+
+
+def polynomial_text(coefficients: Sequence[float], variable: str) -> str:
+    """Print c0 + c1 x + c2 x² ... in rising powers as a textbook does (``x - 0.0981*x^2``:
+    computed coefficients tidied by :func:`tidy_number`, zero terms left out)."""
+    x = sympy.Symbol(variable)
+    text = ""
+    for power, c in enumerate(coefficients):
+        c = tidy_number(float(c))
+        if c == 0:
+            continue
+        term = from_sympy(abs(c) * x**power)
+        if not text:
+            text = f"-{term}" if c < 0 else term
+        else:
+            text += f" {'-' if c < 0 else '+'} {term}"
+    text = text or "0"
+    parse(text, {variable})
+    return text
+
+
 def from_sympy(expr: sympy.Expr) -> str:
     """Render a sympy expression as text of this language; the text is checked by :func:`parse`."""
     if not isinstance(expr, sympy.Basic):
@@ -550,10 +585,18 @@ def from_sympy(expr: sympy.Expr) -> str:
     return text
 
 
+def _negate_leading(tree: Expr) -> Expr:
+    """Return -tree with the minus on the leftmost factor of a product or quotient."""
+    if isinstance(tree, Binary) and tree.op in ("*", "/"):
+        return Binary(tree.op, _negate_leading(tree.left), tree.right)
+    return Negative(tree)
+
+
 def _tree_from_sympy(expr: sympy.Basic) -> Expr:
     # Sums are left alone: their sign is a matter of sympy's term order.
     if (expr.is_Number or expr.is_Mul) and expr.could_extract_minus_sign():
-        return Negative(_tree_from_sympy(-expr))
+        # The minus on the leading factor: -g*t^2/38 (the same number as -(g*t^2/38)).
+        return _negate_leading(_tree_from_sympy(-expr))
     if expr.is_Integer:
         return Number(str(int(expr)))
     if expr.is_Rational:

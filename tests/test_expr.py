@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import time
 
 import numpy as np
@@ -229,3 +230,124 @@ def test_str_parse_round_trip(expr: Expr) -> None:
         assert "nested" in str(error) or "complex" in str(error)
         return
     assert parsed == expr
+
+
+# --------------------------------------------------------------------------- keys as a textbook prints them
+
+_t, _g, _m, _b, _x, _p = sympy.symbols("t g m b x P", positive=True)
+TEXTBOOK = [
+    (-_g * _t**2 / 38 + _t, "-g*t^2/38 + t"),
+    (sympy.exp(-22 * _b * _t / (19 * _m)), "exp(-22*b*t/(19*m))"),
+    (-(_b * _x) + _g * _m / 2, "-b*x + g*m/2"),
+    (-2 * sympy.sqrt(3) * _p - 11 * _g * _m, "-2*sqrt(3)*P - 11*g*m"),
+    (-sympy.Rational(3, 2) * _x / _m, "-3*x/(2*m)"),
+    (-(_x**2), "-x^2"),
+    (-(_x + 1) * _g, "g*(-x - 1)"),
+]
+
+
+@pytest.mark.parametrize(("expr", "text"), TEXTBOOK)
+def test_from_sympy_prints_a_negative_product_without_parentheses(expr, text) -> None:  # type: ignore[no-untyped-def]
+    assert from_sympy(expr) == text
+    back = parse(text, {s.name for s in expr.free_symbols}).to_sympy()
+    plain = expr.xreplace({s: sympy.Symbol(s.name) for s in expr.free_symbols})
+    assert sympy.simplify(back - plain) == 0
+
+
+@pytest.mark.parametrize(
+    ("value", "printed"),
+    [(0.9999999999999999, "1"), (-2.0000000000000004, "-2"), (0.09809999999999998, "0.0981"),
+     (0.30000000000000004, "0.3"), (6.2831853070000005e-09, "6.283185307e-09"), (0.125, "0.125")],
+)  # fmt: skip
+def test_tidy_number(value: float, printed: str) -> None:
+    from dynagrade.expr import tidy_number
+
+    tidy = tidy_number(value)
+    assert from_sympy(tidy) == printed
+    assert float(tidy) == pytest.approx(value, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("coefficients", "text"),
+    [((0, 0.9999999999999999, 0.09809999999999998), "x + 0.0981*x^2"),
+     ((0, 0.5, -0.0654), "0.5*x - 0.0654*x^2"), ((0, -1.0, -0.2), "-x - 0.2*x^2"),
+     ((0, 0, 0), "0"), ((2.0, 0, 1.5), "2 + 1.5*x^2")],
+)  # fmt: skip
+def test_polynomial_text(coefficients: tuple[float, ...], text: str) -> None:
+    from dynagrade.expr import polynomial_text
+
+    assert polynomial_text(coefficients, "x") == text
+
+
+NOT_TEXTBOOK = {
+    "sin² + cos²": r"(sin|cos)\(([^()]*)\)\^2 \+ (sin|cos)\(\2\)\^2",
+    "1.0*": r"(?<![\d.])1\.0\*|\*1\.0(?![\d])",
+    "x/1": r"/1(?![\d.])",
+    "double sign": r"--|\+ -|- -|\+-|-\+",
+    "round-off in a float": r"\d\.\d*(\d)\1{5,}",
+    "angle in radians of degrees": r"(sin|cos|tan)\([^()]*pi/\d+[^()]*\)|pi\*\w+/180",
+    "negated product in parentheses": r"-\((?:[\w.']+[*/^])*[\w.']+\)",
+    "code power": r"\*\*",
+}
+"""Forms a textbook would not print (the grader compares numbers; the key is for people)."""
+
+
+def key_texts(task: str, scene: object) -> list[tuple[str, str]]:
+    """Return (answer or "step", text) of every expression, equation and step of a key."""
+    from dynagrade.tasks.registry import tasks
+
+    key = tasks()[task].answer_key(scene)
+    out = []
+    for name, answer in key.answers.items():
+        if getattr(answer, "expr", None):
+            out.append((name, answer.expr))  # type: ignore[attr-defined]
+        out += [(name, e) for e in getattr(answer, "equations", ())]
+    return out + [("step", s.text) for s in key.steps]
+
+
+def unprintable(task: str, scene: object) -> list[str]:
+    return [f"{name}: {form}: {text[:120]}" for name, text in key_texts(task, scene)
+            for form, pattern in NOT_TEXTBOOK.items() if re.search(pattern, text)]  # fmt: skip
+
+
+@pytest.mark.parametrize(("form", "bad"), [
+    ("sin² + cos²", "g*m*cos(7*pi/36)/(sin(7*pi/36)^2 + cos(7*pi/36)^2)"),
+    ("1.0*", "1.0*x + 2"), ("x/1", "a/1 + b"), ("double sign", "a - -b"),
+    ("round-off in a float", "0.9999999999999999*x"), ("round-off in a float", "0.3333333*Q"),
+    ("angle in radians of degrees", "sin(7*pi/36)*P"), ("angle in radians of degrees", "cos(pi*psi/180)"),
+    ("negated product in parentheses", "-(g*t^2/38) + t"), ("code power", "x**2"),
+])  # fmt: skip
+def test_the_scan_sees_each_form(form: str, bad: str) -> None:
+    assert re.search(NOT_TEXTBOOK[form], bad)
+    assert not re.search(NOT_TEXTBOOK[form], "-g*t^2/38 + sqrt(3)*Q/2 - 0.0981*x^2 + sin(psi°)")
+
+
+SAMPLE_KEYS = [("8.1", "22"), ("8.1", "3"), ("8.3", "20"), ("8.3", "29"), ("8.3", "example"),
+               ("8.5", "30"), ("8.6", "4"), ("8.6", "24"), ("8.6", "1")]  # fmt: skip
+
+
+@pytest.mark.parametrize(("task", "variant"), SAMPLE_KEYS)
+def test_sample_keys_print_as_a_textbook(task: str, variant: str) -> None:
+    from dynagrade.tasks.registry import tasks
+
+    assert not unprintable(task, tasks()[task].load(variant))
+
+
+def test_authored_keys_print_as_a_textbook() -> None:
+    from pathlib import Path
+
+    from dynagrade.tasks.registry import tasks
+
+    for name in ("handle", "travel"):
+        path = Path(__file__).parent / "scenes" / "screw83" / f"{name}.yaml"
+        assert not unprintable("8.3", tasks()["8.3"].load_file(path))
+
+
+@pytest.mark.slow
+def test_every_key_prints_as_a_textbook() -> None:
+    """Every expression, equation and step of every bundled variant of every task."""
+    from dynagrade.tasks.registry import tasks
+
+    bad = {(t, v): found for t, task in tasks().items() for v in task.variant_ids()
+           if (found := unprintable(t, task.load(v)))}  # fmt: skip
+    assert not bad

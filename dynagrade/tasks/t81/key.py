@@ -7,6 +7,7 @@ import math
 import sympy as sp
 
 from dynagrade.algebra import SolveError
+from dynagrade.expr import polynomial_text
 from dynagrade.models import (
     Answer,
     AnswerKey,
@@ -49,7 +50,7 @@ def answers(sol: Solution) -> dict[str, Answer]:
         if name == PATH:
             c1, c2 = path_expression(sol["alpha"], sol["v_B"], sol.scene, sol.physics)
             out[name] = ExpressionAnswer(
-                name=name, label="y(x) on BC", expr=f"{c1!r}*x + {c2!r}*x^2", variable="x",
+                name=name, label="y(x) on BC", expr=polynomial_text((0, c1, c2), "x"), variable="x",
                 unit="m", domain=path_domain(sol), tolerance=tol,
             )  # fmt: skip
             continue

@@ -16,6 +16,7 @@ compression (``static_extension: -h``) or extension (``static_extension: h``) th
 from __future__ import annotations
 
 import functools
+import math
 import re
 from pathlib import Path
 from typing import Any, Literal
@@ -464,22 +465,48 @@ __all__ = ["TASK", "answer_value", "check_file", "solve", "table", "textbook", "
 
 def textbook(expr: sp.Expr) -> str:
     """Print an expression as a textbook would: decimals that are small fractions (0.5, 0.25)
-    as fractions, simplified once, powers as ^, other decimals (the drawing's numbers) to 6
-    significant digits (display only: the key's values keep full precision)."""
-    tidy = _fractions(expr)
+    or a fraction of √2, √3, √6 (0.866025 = √3/2) exactly, an angle given in degrees as
+    ``sin(psi°)`` (not ``sin(pi*psi/180)``), simplified once, powers as ^, other decimals (the
+    drawing's numbers) to 6 significant digits (display only: the key's values keep full
+    precision)."""
+    tidy = _exact_numbers(expr)
     if sp.count_ops(tidy) <= TEXTBOOK_OPS:
-        tidy = _fractions(sp.simplify(tidy))
+        tidy = _exact_numbers(sp.simplify(tidy))
+    tidy = _degrees(tidy)
     tidy = tidy.xreplace({f: sp.Float(f, 6) for f in tidy.atoms(sp.Float)})
     return sp.sstr(tidy).replace("**", "^")
 
 
-def _fractions(expr: sp.Expr) -> sp.Expr:
-    """Replace each decimal within 1e-12 of a fraction with denominator ≤ 1000 by it."""
-    out = {}
+ROOTS = (2, 3, 6)
+"""Square roots a drawing's angles give (sin 45° = √2/2, cos 30° = √3/2, ...)."""
+
+
+def _exact_numbers(expr: sp.Expr) -> sp.Expr:
+    """Replace each decimal within 1e-12 of a fraction with denominator ≤ 1000, or of a fraction
+    (denominator ≤ 1000) of √2, √3 or √6, by it."""
+    out: dict[sp.Float, sp.Expr] = {}
     for f in expr.atoms(sp.Float):
+        x = float(f)
+        close = 1e-12 * max(abs(x), 1e-300)
         r = sp.Rational(str(f)).limit_denominator(1000)
-        if abs(float(r) - float(f)) <= 1e-12 * max(abs(float(f)), 1e-300):
+        if abs(float(r) - x) <= close:
             out[f] = r
+            continue
+        for k in ROOTS:
+            c = sp.Rational(x / math.sqrt(k)).limit_denominator(1000)
+            if c != 0 and abs(c.p) <= 1000 and abs(float(c) * math.sqrt(k) - x) <= close:
+                out[f] = c * sp.sqrt(k)
+                break
+    return expr.xreplace(out)
+
+
+def _degrees(expr: sp.Expr) -> sp.Expr:
+    """Print sin(pi*psi/180) as sin(psi°): the angle as the table gives it, in degrees."""
+    out = {}
+    for f in expr.atoms(sp.sin, sp.cos, sp.tan):
+        angle = sp.simplify(f.args[0] * 180 / sp.pi)
+        if isinstance(angle, sp.Symbol):
+            out[f] = f.func(sp.Symbol(f"{angle.name}°"))
     return expr.xreplace(out)
 
 
