@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import pytest
+import sympy as sp
 import yaml
 from typer.testing import CliRunner
 
@@ -210,3 +211,31 @@ def test_finite_differences_fail_cleanly_when_the_step_is_too_large() -> None:
         solve_by_finite_differences(model, row.determine, vals, 2.0)
     exact = t83.solve(path).value
     assert solve_by_finite_differences(model, row.determine, vals) == pytest.approx(exact, rel=1e-8)
+
+
+_Q, _c, _h, _psi, _M = sp.symbols("Q c h psi M", positive=True)
+
+
+@pytest.mark.parametrize(
+    ("expr", "printed"),
+    [
+        (0.8660254037844386 * _Q / _c, "sqrt(3)*Q/(2*c)"),
+        (0.08660254037844387 * _Q / _c, "sqrt(3)*Q/(20*c)"),
+        (0.7071067811865476 * _M, "sqrt(2)*M/2"),
+        (0.25 * _Q + 0.5 * _M, "M/2 + Q/4"),
+        (_M * sp.sin(sp.pi * _psi / 180), "M*sin(psi°)"),
+        (1.23456789 * _Q, "1.23457*Q"),  # a drawing's number: 6 digits, no root found in it
+    ],
+)
+def test_textbook_prints_exact_numbers_and_degrees(expr, printed) -> None:  # type: ignore[no-untyped-def]
+    from dynagrade.tasks.t83 import textbook
+
+    assert textbook(expr) == printed
+
+
+def test_sheet_prints_quantities() -> None:
+    from dynagrade.tasks.t83 import quantity_text
+
+    assert quantity_text("6.283185307e-9 m") == "6.283185307·10⁻⁹ m"
+    assert quantity_text("2.5e3 N*m") == "2.5·10³ N·m"
+    assert quantity_text("1,5 kN") == "1.5 kN"
