@@ -575,6 +575,14 @@ def polynomial_text(coefficients: Sequence[float], variable: str) -> str:
     return text
 
 
+def matrix_text(matrix: sympy.MatrixBase) -> str:
+    """Print a matrix row by row, entries as :func:`from_sympy` prints them:
+    ``[2*m*r^2, 3*m*r/2; 3*m*r/2, 9*m/2]`` (``;`` ends a row)."""
+    rows = ("; ".join(", ".join(from_sympy(sympy.sympify(e)) for e in row)
+            for row in [matrix.row(i) for i in range(matrix.rows)]))  # fmt: skip
+    return f"[{rows}]"
+
+
 def from_sympy(expr: sympy.Expr) -> str:
     """Render a sympy expression as text of this language; the text is checked by :func:`parse`."""
     if not isinstance(expr, sympy.Basic):

@@ -279,6 +279,15 @@ def test_polynomial_text(coefficients: tuple[float, ...], text: str) -> None:
     assert polynomial_text(coefficients, "x") == text
 
 
+def test_matrix_text() -> None:
+    from dynagrade.expr import matrix_text
+
+    r = sympy.Symbol("r", positive=True)
+    mass = sympy.Matrix([[2 * _m * r**2, 3 * _m * r / 2], [3 * _m * r / 2, -9 * _m / 2]])
+    assert matrix_text(mass) == "[2*m*r^2, 3*m*r/2; 3*m*r/2, -9*m/2]"
+    assert matrix_text(sympy.Matrix([_p, 3 * _g * _m])) == "[P; 3*g*m]"
+
+
 NOT_TEXTBOOK = {
     "sin² + cos²": r"(sin|cos)\(([^()]*)\)\^2 \+ (sin|cos)\(\2\)\^2",
     "1.0*": r"(?<![\d.])1\.0\*|\*1\.0(?![\d])",
@@ -323,7 +332,7 @@ def test_the_scan_sees_each_form(form: str, bad: str) -> None:
 
 
 SAMPLE_KEYS = [("8.1", "22"), ("8.1", "3"), ("8.3", "20"), ("8.3", "29"), ("8.3", "example"),
-               ("8.5", "30"), ("8.6", "4"), ("8.6", "24"), ("8.6", "1")]  # fmt: skip
+               ("8.5", "30"), ("8.6", "2"), ("8.6", "4"), ("8.6", "24"), ("8.6", "1")]  # fmt: skip
 
 
 @pytest.mark.parametrize(("task", "variant"), SAMPLE_KEYS)

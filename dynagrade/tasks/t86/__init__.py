@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from dynagrade.expr import matrix_text
 from dynagrade.models import AnswerKey, AskedRow, DataRow, DerivationStep, SheetData
 from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
 from dynagrade.tasks.sheet_text import answer_help, assumed_rows
@@ -40,8 +41,8 @@ class Task86(EngineTask):
     def answer_key(self, scene: Path) -> AnswerKey:  # type: ignore[override]
         """Form the equations (and laws) of a variant file."""
         sol = solve(scene)
-        steps = [DerivationStep(text=f"A = {sol.eom.mass.tolist()}"),
-                 DerivationStep(text=f"A q'' = {sol.eom.rhs.T.tolist()}")]  # fmt: skip
+        steps = [DerivationStep(text=f"A = {matrix_text(sol.eom.mass)}"),
+                 DerivationStep(text=f"A q'' = {matrix_text(sol.eom.rhs)}")]  # fmt: skip
         if sol.laws is None:
             steps.append(DerivationStep(text=f"no closed-form laws: {sol.why_no_laws}"))
         return AnswerKey(
