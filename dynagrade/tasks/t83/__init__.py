@@ -16,6 +16,8 @@ compression (``static_extension: -h``) or extension (``static_extension: h``) th
 from __future__ import annotations
 
 import functools
+import math
+import re
 from pathlib import Path
 from typing import Any, Literal
 
@@ -60,6 +62,7 @@ from dynagrade.tasks.common import (
 from dynagrade.tasks.sheet_text import ASSUMED_NOTE, answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Assumed
+from dynagrade.yamlfile import TableRow
 
 VARIANTS_DIR = variants_dir("8.3")
 STEP = 1e-4
@@ -76,10 +79,9 @@ TO_SI = {"Q": 1.0, "P": 1.0, "M": 1.0, "c": 100.0, "h": 0.01}
 """Factor from the table's unit to SI (c: N/cm -> N/m, h: cm -> m)."""
 
 
-class Row(Record):
+class Row(TableRow):
     """One row of Table 2 (``None`` = not given); lengths in cm, ``angles`` in degrees."""
 
-    model_config = Record.model_config | {"extra": "ignore"}
     variant: int | str
     dimensions: dict[str, str] = Field(default_factory=dict)
     relations: dict[str, str] = Field(default_factory=dict)
@@ -103,7 +105,6 @@ class Row(Record):
     spring: Literal["compressed", "stretched"] | None = None
     neglect_weight: tuple[str, ...] = ()
     P_is_weight: bool = False
-    notes: str | None = None
 
 
 class Variant(Record):
@@ -341,6 +342,7 @@ class Task83(EngineTask):
         data += [DataRow(symbol=k, text=f"{v}°") for k, v in row.angles.items()]
         data += [DataRow(symbol=n, text=f"{_number(getattr(row, n))} {_dot(UNITS[n])}")
                  for n in FORCES if getattr(row, n) is not None]  # fmt: skip
+        data += [DataRow(symbol=n, text=quantity_text(text)) for n, text in row.quantities.items()]
         assumed, notes = assumed_rows(variant.assumed)
         data += assumed
         plane = ("The mechanism lies in a vertical plane: the weights do work." if row.vertical
@@ -463,22 +465,48 @@ __all__ = ["TASK", "answer_value", "check_file", "solve", "table", "textbook", "
 
 def textbook(expr: sp.Expr) -> str:
     """Print an expression as a textbook would: decimals that are small fractions (0.5, 0.25)
-    as fractions, simplified once, powers as ^, other decimals (the drawing's numbers) to 6
-    significant digits (display only: the key's values keep full precision)."""
-    tidy = _fractions(expr)
+    or a fraction of √2, √3, √6 (0.866025 = √3/2) exactly, an angle given in degrees as
+    ``sin(psi°)`` (not ``sin(pi*psi/180)``), simplified once, powers as ^, other decimals (the
+    drawing's numbers) to 6 significant digits (display only: the key's values keep full
+    precision)."""
+    tidy = _exact_numbers(expr)
     if sp.count_ops(tidy) <= TEXTBOOK_OPS:
-        tidy = _fractions(sp.simplify(tidy))
+        tidy = _exact_numbers(sp.simplify(tidy))
+    tidy = _degrees(tidy)
     tidy = tidy.xreplace({f: sp.Float(f, 6) for f in tidy.atoms(sp.Float)})
     return sp.sstr(tidy).replace("**", "^")
 
 
-def _fractions(expr: sp.Expr) -> sp.Expr:
-    """Replace each decimal within 1e-12 of a fraction with denominator ≤ 1000 by it."""
-    out = {}
+ROOTS = (2, 3, 6)
+"""Square roots a drawing's angles give (sin 45° = √2/2, cos 30° = √3/2, ...)."""
+
+
+def _exact_numbers(expr: sp.Expr) -> sp.Expr:
+    """Replace each decimal within 1e-12 of a fraction with denominator ≤ 1000, or of a fraction
+    (denominator ≤ 1000) of √2, √3 or √6, by it."""
+    out: dict[sp.Float, sp.Expr] = {}
     for f in expr.atoms(sp.Float):
+        x = float(f)
+        close = 1e-12 * max(abs(x), 1e-300)
         r = sp.Rational(str(f)).limit_denominator(1000)
-        if abs(float(r) - float(f)) <= 1e-12 * max(abs(float(f)), 1e-300):
+        if abs(float(r) - x) <= close:
             out[f] = r
+            continue
+        for k in ROOTS:
+            c = sp.Rational(x / math.sqrt(k)).limit_denominator(1000)
+            if c != 0 and abs(c.p) <= 1000 and abs(float(c) * math.sqrt(k) - x) <= close:
+                out[f] = c * sp.sqrt(k)
+                break
+    return expr.xreplace(out)
+
+
+def _degrees(expr: sp.Expr) -> sp.Expr:
+    """Print sin(pi*psi/180) as sin(psi°): the angle as the table gives it, in degrees."""
+    out = {}
+    for f in expr.atoms(sp.sin, sp.cos, sp.tan):
+        angle = sp.simplify(f.args[0] * 180 / sp.pi)
+        if isinstance(angle, sp.Symbol):
+            out[f] = f.func(sp.Symbol(f"{angle.name}°"))
     return expr.xreplace(out)
 
 
@@ -487,6 +515,25 @@ def _number(value: object) -> str:
     if isinstance(value, float) and value.is_integer():
         return str(int(value))
     return str(value)
+
+
+SUPERSCRIPT = str.maketrans("-+0123456789", "⁻⁺⁰¹²³⁴⁵⁶⁷⁸⁹")
+_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+))(?:[eE]([-+]?\d+))?\s*(.*?)\s*$")
+
+
+def quantity_text(text: str) -> str:
+    """Print a given of ``quantities`` as a textbook does: ``6.28e-9 m`` as 6.28·10⁻⁹ m,
+    ``2 N*m`` as 2 N·m (the number as the author wrote it, never rounded)."""
+    match = _NUMBER.match(str(text).replace(",", "."))
+    if match is None:
+        return _dot(str(text))
+    mantissa, exponent, unit = match.groups()
+    number = (
+        mantissa
+        if exponent is None
+        else f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
+    )
+    return f"{number} {_dot(unit)}".strip()
 
 
 def _dot(text: str) -> str:
