@@ -53,12 +53,12 @@ BASE = (ROOT / "v01.yaml").read_text(encoding="utf-8")
 
 
 def test_unknown_key_is_an_error(tmp_path):
-    with pytest.raises(ValueError, match=r"v\.yaml: field colour: Extra inputs are not permitted"):
+    with pytest.raises(ValueError, match=r"v\.yaml:\d+: colour: Extra inputs are not permitted"):
         load_scene(_write(tmp_path, BASE + "colour: red\n"))
 
 
 def test_missing_key_is_an_error(tmp_path):
-    with pytest.raises(ValueError, match=r"v\.yaml: field determine: Field required"):
+    with pytest.raises(ValueError, match=r"v\.yaml:\d+: determine: Field required"):
         load_scene(_write(tmp_path, BASE.replace("determine: [tau, h]\n", "")))
 
 
