@@ -271,7 +271,8 @@ def figure(
 
 @app.command(epilog=_examples(
     "dynagrade generate --task 8.1 --roster roster.csv --out class/",
-    "dynagrade generate --task 8.1 --task 8.4 --roster roster.csv --out class/ --seed 7"))  # fmt: skip
+    "dynagrade generate --task 8.1 --task 8.4 --roster roster.csv --out class/ --seed 7",
+    "dynagrade generate --task 8.4 --roster roster.csv --out class/ --fresh"))  # fmt: skip
 def generate(
     task: Annotated[
         list[str], typer.Option("--task", metavar="TASK", help="task id; repeat for several")
@@ -291,17 +292,33 @@ def generate(
             "--force", help="allow changing variants or the seed already handed out", **FLAG
         ),
     ] = False,
+    fresh: Annotated[
+        bool,
+        typer.Option(
+            "--fresh",
+            help="give every student a checked data set of their own, drawn from their "
+            "variant's row (variants/8.x/fresh.yaml)",
+            **FLAG,
+        ),
+    ] = False,
 ) -> None:
     """Write sheets, answer templates, the answer key and manifest.json; add tasks to a class.
 
-    Keys not in the cache yet are built first, on every core.
+    Keys not in the cache yet are built first, on every core; with --fresh the students' data
+    sets are drawn and checked on every core.
     """
     from dynagrade.algebra import SolveError
     from dynagrade.generate import generate as run
+    from dynagrade.generate import read_roster
+    from dynagrade.tasks.registry import workers
 
     try:
-        _prebuild(task, roster, seed)
-        manifest = run(task, roster, out, seed=seed, force=force)
+        if not fresh:
+            _prebuild(task, roster, seed)
+        total = len(read_roster(roster)) * len(task) if fresh else 0
+        with _progress(total, "drawing fresh data") as advance:
+            manifest = run(task, roster, out, seed=seed, force=force, fresh=fresh,
+                           processes=workers(), advance=advance)  # fmt: skip
     except (ValueError, SolveError) as exc:
         raise _fail(str(exc)) from exc
     typer.echo(

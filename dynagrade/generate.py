@@ -10,7 +10,10 @@ Layout of ``out``::
     key.html, key.md              the instructor's answer key: overview table, then per student
     sheets/<task>/<id>.html|.md   one sheet per student and task
     answers/<task>/<id>.yaml      the answer-file template, pre-filled
-    figures/<task>/<variant>.svg  the drawing of each variant used
+    figures/<task>/<variant>.svg  the drawing of each variant used (``<variant>-<digest>.svg``
+                                  for a student's own data set)
+    data/<task>/<id>-<digest>/    a student's own data set (``--fresh``, :mod:`dynagrade.fresh`):
+                                  the variant file and the table.yaml with the changed row
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ import csv
 import io
 import random
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,7 +31,7 @@ from dynagrade.manifest import (
     Assignment,
     Manifest,
     dump_manifest,
-    key_id,
+    entry_key_id,
     load_manifest,
     write_atomic,
 )
@@ -161,9 +164,14 @@ class _Sheet:
 
 
 def generate(
-    task_ids: list[str], roster: Path, out: Path, *, seed: int = 0, force: bool = False
-) -> Manifest:
+    task_ids: list[str], roster: Path, out: Path, *, seed: int = 0, force: bool = False,
+    fresh: bool = False, processes: int = 1, advance: Callable[[], None] | None = None,
+) -> Manifest:  # fmt: skip
     """Write (or add) the assignment of ``task_ids`` for ``roster`` into ``out``; return the manifest.
+
+    ``fresh``: every student of ``task_ids`` gets a data set of their own, drawn from their
+    variant's row and checked (:mod:`dynagrade.fresh`, on ``processes`` processes, ``advance``
+    called per student); a task of the folder keeps the kind of data it was handed out with.
 
     With a manifest already in ``out`` its tasks are kept; a task named again keeps its
     students' variants, and students new to the roster get theirs.  Raise ValueError, naming
@@ -181,7 +189,10 @@ def generate(
     changes: list[str] = []
     if earlier and earlier.seed != seed:
         changes.append(f"the seed: {earlier.seed} -> {seed} (every task is drawn again)")
-    fresh: list[tuple[Student, str]] = []  # entries whose sheets are written in this run
+    new_sheets: list[tuple[Student, str]] = []  # entries whose sheets are written in this run
+    own = {t for t in task_ids if fresh}  # tasks whose students get data sets of their own
+    if earlier:  # a task not named keeps the kind of data it was handed out with
+        own |= {e.task for e in earlier.students if e.fresh and e.task not in task_ids}
     for task_id in tasks:
         kept = {e.id: e for e in earlier.students if e.task == task_id} if earlier else {}
         if task_id not in redraw:
@@ -192,13 +203,17 @@ def generate(
         chosen = assign(students, [v for v in every if v != "example"], seed, allowed=every)
         for student, variant in zip(students, chosen, strict=True):
             old = kept.pop(student.id, None)
-            if old is not None and old.variant == variant:
+            same_kind = old is not None and (old.fresh is None) != (task_id in own)
+            if old is not None and old.variant == variant and same_kind:
                 entries.append(old)
                 continue
-            if old is not None:
+            if old is not None and old.variant != variant:
                 changes.append(f"{student.id} task {task_id}: variant {old.variant} -> {variant}")
+            elif old is not None:
+                was, now = ("the book's data", "own data")[:: 1 if old.fresh is None else -1]
+                changes.append(f"{student.id} task {task_id}: {was} -> {now}")
             entries.append(_placeholder(student, task_id, variant))
-            fresh.append((student, task_id))
+            new_sheets.append((student, task_id))
         entries.extend(kept.values())  # students no longer on the roster keep what they had
     if changes and not force:
         raise ValueError(
@@ -206,8 +221,9 @@ def generate(
             + "; ".join(changes)
             + ". Nothing was written; run again with --force to change it."
         )
-    built = _build(entries, earlier)
-    new = {(student.id, task) for student, task in fresh}
+    new = {(student.id, task) for student, task in new_sheets}
+    entries = _draw_fresh(out, entries, new, own, seed, processes, advance)
+    built = _build(out, entries, earlier)
     entries = [_complete(e, built) if (e.id, e.task) in new else e for e in entries]
     _write_sheets(out, [e for e in entries if (e.id, e.task) in new], built, students)
     _write_key(out, entries, built)
@@ -237,20 +253,49 @@ def _placeholder(student: Student, task_id: str, variant: str) -> Assignment:
     )  # fmt: skip
 
 
+def _draw_fresh(
+    out: Path, entries: list[Assignment], new: set[tuple[str, str]], own: set[str], seed: int,
+    processes: int, advance: Callable[[], None] | None,
+) -> list[Assignment]:  # fmt: skip
+    """Give the new entries of the ``own`` tasks their data sets and write them into ``out``.
+
+    Drawn in roster order per task, so that no two students of a variant share numbers (the
+    kept entries' data sets count as taken); nothing is written unless every one is found.
+    """
+    from dynagrade import fresh as fresh_data
+
+    chosen = [e for e in entries if (e.id, e.task) in new and e.task in own]
+    taken: dict[tuple[str, str], set[str]] = {}
+    for e in entries:
+        if e.fresh is not None and (e.id, e.task) not in new:
+            taken.setdefault((e.task, e.variant), set()).add(e.fresh.digest)
+    jobs = [(e.task, e.variant, e.id, safe_name(e.id)) for e in chosen]
+    drawn = fresh_data.draw_class(jobs, seed, taken, processes, advance)
+    by_entry = {}
+    for e, (data, row, where) in zip(chosen, drawn, strict=True):
+        fresh_data.write_data(e.task, e.variant, row, where, out / Path(data.file).parent)
+        by_entry[(e.id, e.task)] = e.model_copy(update={"fresh": data})
+    return [by_entry.get((e.id, e.task), e) for e in entries]
+
+
 def _complete(entry: Assignment, built: dict[str, _Sheet]) -> Assignment:
-    data = built[key_id(entry.task, entry.variant)].data
+    data = built[entry_key_id(entry)].data
     return entry.model_copy(update={"answers": tuple(row.name for row in data.asked)})
 
 
-def _build(entries: Sequence[Assignment], earlier: Manifest | None) -> dict[str, _Sheet]:
-    """Load every variant in use once: its sheet data, and its key unless the manifest has it."""
+def _build(out: Path, entries: Sequence[Assignment], earlier: Manifest | None) -> dict[str, _Sheet]:
+    """Load every variant (or own data set, from its folder in ``out``) in use once: its sheet
+    data, and its key unless the manifest has it."""
     built: dict[str, _Sheet] = {}
     for entry in entries:
-        kid = key_id(entry.task, entry.variant)
+        kid = entry_key_id(entry)
         if kid in built:
             continue
         task = get_task(entry.task)
-        scene = task.load(entry.variant)
+        if entry.fresh is not None:
+            scene = task.load_file(out / entry.fresh.file)
+        else:
+            scene = task.load(entry.variant)
         key = earlier.keys.get(kid) if earlier else None
         built[kid] = _Sheet(task.sheet_data(scene), key or task.answer_key(scene))
     return built
@@ -264,9 +309,10 @@ def _write_sheets(
     by_id = {s.id: s for s in roster}
     figures: set[str] = set()
     for entry in entries:
-        kid = key_id(entry.task, entry.variant)
+        kid = entry_key_id(entry)
         data = built[kid].data
-        figure = f"figures/{entry.task}/{safe_name(entry.variant)}.svg"
+        own = f"-{entry.fresh.digest[:10]}" if entry.fresh is not None else ""
+        figure = f"figures/{entry.task}/{safe_name(entry.variant)}{own}.svg"
         if figure not in figures and not (out / figure).exists():  # earlier sheets link to it
             write_atomic(out / figure, data.figure_svg)
         figures.add(figure)
@@ -296,19 +342,25 @@ def key_overview(entries: Sequence[Assignment], built: dict[str, _Sheet]) -> lis
     from dynagrade import sheets
 
     who: dict[str, list[str]] = {}
+    shown: dict[str, str] = {}
     for entry in entries:
-        who.setdefault(key_id(entry.task, entry.variant), []).append(f"{entry.name} ({entry.id})")
+        kid = entry_key_id(entry)
+        who.setdefault(kid, []).append(f"{entry.name} ({entry.id})")
+        own = entry.fresh
+        shown[kid] = entry.variant + (
+            " (own data: " + ", ".join(f"{k} = {v}" for k, v in own.values.items()) + ")"
+            if own is not None else "")  # fmt: skip
     order = {task: n for n, task in enumerate(dict.fromkeys(e.task for e in entries))}
 
     def place(kid: str) -> tuple[int, int, str]:
-        task, variant = kid.split("/", 1)
-        return order[task], int(variant) if variant.isdigit() else 10**6, variant
+        task, variant = kid.split("#", 1)[0].split("/", 1)
+        return order[task], int(variant) if variant.isdigit() else 10**6, kid
 
     rows = []
     for kid in sorted(who, key=place):
-        task, variant = kid.split("/", 1)
+        task = kid.split("/", 1)[0]
         key = in_sheet_order(built[kid].key, built[kid].data)
-        rows.append(KeyOverviewRow(task, variant, sheets.key_rows(key), tuple(who[kid])))
+        rows.append(KeyOverviewRow(task, shown[kid], sheets.key_rows(key), tuple(who[kid])))
     return rows
 
 
@@ -324,7 +376,7 @@ def _write_key(out: Path, entries: Sequence[Assignment], built: dict[str, _Sheet
 
     blocks = []
     for e in entries:
-        sheet = built[key_id(e.task, e.variant)]
+        sheet = built[entry_key_id(e)]
         key = in_sheet_order(sheet.key, sheet.data)
         blocks.append(sheets.key_entry(key, sheet.data, student_id=e.id, student_name=e.name))
     overview = key_overview(entries, built)

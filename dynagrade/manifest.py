@@ -18,6 +18,25 @@ from pydantic import ValidationError, model_validator
 from dynagrade.models import AnswerKey, Record, UnitPolicy, describe_validation
 
 
+class FreshData(Record):
+    """A student's own data set of a variant (``generate --fresh``, see :mod:`dynagrade.fresh`).
+
+    ``values``: the varied cells as the table writes them (``"G1": "5/2"``); ``held``: varied
+    columns left as printed in this variant, with why; ``file``: the materialised variant file,
+    relative to the class folder (its ``table.yaml`` beside it holds the changed row);
+    ``candidate``: the index taken in the student's stream, seeded by (``seed``, task, student);
+    ``refused``: the earlier candidates refused, counted by reason (a failed check's name).
+    """
+
+    digest: str
+    seed: int
+    candidate: int
+    values: dict[str, str]
+    held: dict[str, str]
+    refused: dict[str, int]
+    file: str
+
+
 class Assignment(Record):
     """One student's sheet of one task: the variant given and the files written for it.
 
@@ -33,6 +52,8 @@ class Assignment(Record):
     answer_template: str
     answers: tuple[str, ...]
     email: str | None = None
+    fresh: FreshData | None = None
+    """The student's own data set, or None for the book's row."""
 
 
 class Manifest(Record):
@@ -66,7 +87,7 @@ class Manifest(Record):
         Grading asks for a student's key through this, never through the variant alone: a
         student given a data set of their own has a key of their own.
         """
-        return self.key_for(entry.task, entry.variant)
+        return self.keys[entry_key_id(entry)]
 
     def assignment(self, student_id: str, task: str) -> Assignment | None:
         """Return the entry of a student's task, or None if that task was not handed to them."""
@@ -79,6 +100,13 @@ class Manifest(Record):
 def key_id(task: str, variant: str) -> str:
     """Name a key in the manifest: ``"8.1/4"``."""
     return f"{task}/{variant}"
+
+
+def entry_key_id(entry: Assignment) -> str:
+    """Name the key of a student's sheet: the variant's (``"8.4/7"``) or their own data set's
+    (``"8.4/7#3fa2b1c94e0d"``)."""
+    kid = key_id(entry.task, entry.variant)
+    return f"{kid}#{entry.fresh.digest}" if entry.fresh is not None else kid
 
 
 def load_manifest(path: Path) -> Manifest:
