@@ -13,6 +13,35 @@ import yaml
 from pydantic import BaseModel
 
 R = TypeVar("R", bound=BaseModel)
+T = TypeVar("T")
+
+
+def by_content(build: Callable[..., T], size: int = 64) -> Callable[..., T]:
+    """Cache a function of a variant file (and hashable arguments) by the file's bytes, not
+    its path.
+
+    The symbolic model of a scene depends on the variant file alone (its numbers are in the
+    table beside it), so the many data sets of one variant (``generate --fresh``: one folder
+    each) share one model; an edited file is rebuilt.  At most ``size`` entries are kept.
+    """
+    from collections import OrderedDict
+
+    memo: OrderedDict[tuple[Any, ...], T] = OrderedDict()
+
+    def cached(path: Path, *args: Any) -> T:
+        try:
+            key = (path.read_bytes(), *args)
+        except OSError:
+            return build(path, *args)  # the build names the file in its error
+        if key in memo:
+            memo.move_to_end(key)
+            return memo[key]
+        value = memo[key] = build(path, *args)
+        if len(memo) > size:
+            memo.popitem(last=False)
+        return value
+
+    return cached
 
 
 @dataclass(frozen=True)

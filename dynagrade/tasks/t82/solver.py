@@ -9,7 +9,6 @@ an author's own, with ``coordinate.meaning`` saying what it is).
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +16,7 @@ from pathlib import Path
 from dynagrade.constants import g as G_SI
 from dynagrade.scene.dynamics import Motion1, compile_motion, energy_theorem, integrate
 from dynagrade.scene.model import Model
+from dynagrade.tasks.common import by_content
 from dynagrade.tasks.t82.scene import Row, Variant, load_variant, row_values, table
 
 COORDINATE = "s1"
@@ -63,13 +63,15 @@ def values(
     return out | {"g": g}
 
 
-@functools.lru_cache(maxsize=64)
-def _model(path: Path) -> tuple[Variant, Model]:
+def _build_model(path: Path) -> tuple[Variant, Model]:
     variant = load_variant(path)
     if len(variant.scene.coordinates) != 1:
         raise ValueError(f"{path}: scene.coordinates: one coordinate, the travel of the body "
                          f"whose v1 and a1 are asked (the book's [{COORDINATE}])")  # fmt: skip
     return variant, Model(variant.scene)
+
+
+_model = by_content(_build_model)  # one model per variant file, whatever folder holds it
 
 
 def motion(

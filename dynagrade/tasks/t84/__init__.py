@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 
 from dynagrade.algebra import SolveError
@@ -17,7 +16,7 @@ from dynagrade.models import (
     Tolerance,
 )
 from dynagrade.scene.model import Model, thread_misalignments
-from dynagrade.tasks.common import EngineTask, SceneHooks, differing, scene_digest
+from dynagrade.tasks.common import EngineTask, SceneHooks, by_content, differing, scene_digest
 from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Variant, load_variant
@@ -27,14 +26,16 @@ from dynagrade.tasks.t84.solver import COORDINATE, Analysis, analyse
 STEP = 1e-4
 
 
-@functools.lru_cache(maxsize=64)
-def _model(path: Path) -> tuple[Variant, Model]:
+def _build_model(path: Path) -> tuple[Variant, Model]:
     variant = load_variant(path)
     if variant.task != "8.4":
         raise ValueError(f'{path}: task: expected "8.4"')
     if variant.scene.coordinates != (COORDINATE,):
         raise ValueError(f"{path}: scene.coordinates must be [{COORDINATE}]")
     return variant, Model(variant.scene)
+
+
+_model = by_content(_build_model)  # one model per variant file, whatever folder holds it
 
 
 def solve(

@@ -36,7 +36,7 @@ from dynagrade.scene.vibration import (
     simulated_frequency,
     small_vibrations,
 )
-from dynagrade.tasks.common import EngineTask, SceneHooks, scene_digest
+from dynagrade.tasks.common import EngineTask, SceneHooks, by_content, scene_digest
 from dynagrade.tasks.sheet_text import answer_help, assumed_rows
 from dynagrade.tasks.t81.check import Check
 from dynagrade.tasks.t82.scene import Coordinate, Variant, load_variant
@@ -115,14 +115,16 @@ BOOK = Coordinate(unit="cm", meaning="the downward deflection of load 1")
 """The book's coordinate y: what a variant file that declares none has."""
 
 
-@functools.lru_cache(maxsize=64)
-def _model(path: Path) -> tuple[Variant, Model]:
+def _build_model(path: Path) -> tuple[Variant, Model]:
     variant = load_variant(path)
     if variant.task != "8.5":
         raise ValueError(f'{path}: task: expected "8.5"')
     if len(variant.scene.coordinates) != 1:
         raise ValueError(f"{path}: scene.coordinates: free vibrations of one coordinate")
     return variant, Model(variant.scene)
+
+
+_model = by_content(_build_model)  # one model per variant file, whatever folder holds it
 
 
 def coordinate(variant: Variant) -> tuple[str, Coordinate]:

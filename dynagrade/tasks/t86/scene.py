@@ -23,7 +23,7 @@ from dynagrade.resources import variants_dir
 from dynagrade.scene.expressions import value
 from dynagrade.scene.model import Model
 from dynagrade.scene.model import Scene as EngineScene
-from dynagrade.tasks.common import load_record
+from dynagrade.tasks.common import by_content, load_record
 
 VARIANTS_DIR = variants_dir("8.6")
 MASSES = ("m1", "m2", "m3", "m4", "m5", "m6", "m7")
@@ -145,11 +145,13 @@ def load_variant(path: Path) -> Variant:
     return variant
 
 
-@functools.lru_cache(maxsize=64)
-def model_of(path: Path) -> tuple[Variant, Model]:
+def _model_of(path: Path) -> tuple[Variant, Model]:
     """Return the variant and its (symbolic) model."""
     variant = load_variant(path)
     return variant, Model(variant.scene)
+
+
+model_of = by_content(_model_of)  # one model per variant file, whatever folder holds it
 
 
 def substitutions(

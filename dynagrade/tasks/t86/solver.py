@@ -30,6 +30,7 @@ from dynagrade.scene.lagrange import (
     linear_system,
 )
 from dynagrade.scene.model import G, Model, Scene
+from dynagrade.tasks.common import by_content
 from dynagrade.tasks.t86.scene import (
     ANGULAR,
     Row,
@@ -150,10 +151,12 @@ def _accelerations(
     return np.linalg.solve(mass, force)
 
 
-@functools.lru_cache(maxsize=256)
-def raw_equations(path: Path, direction: tuple[float, ...] | str | None) -> EquationsOfMotion:
+def _raw_equations(path: Path, direction: tuple[float, ...] | str | None) -> EquationsOfMotion:
     """Return Lagrange's equations in the scene's own parameters (before the row's values)."""
     return equations_of_motion(model_of(path)[1], direction)
+
+
+raw_equations = by_content(_raw_equations, size=256)  # by the variant file, not its folder
 
 
 @functools.lru_cache(maxsize=128)
