@@ -93,18 +93,27 @@ class Rule(Record):
 
 
 class Rules(Record):
-    """A task's ``fresh.yaml``: every column of its rows either varies or stays, with why."""
+    """A task's ``fresh.yaml``: every column of its rows either varies or stays, with why.
+
+    ``hold``: per variant, varied columns it keeps as printed, with why (its sheet text
+    reasons with the book's numbers: "pulled harder: 2mg on 2m + 2m + m").
+    """
 
     task: str
     tries: int = Field(ge=1, le=10_000)
     vary: dict[str, Rule]
     fixed: dict[str, str]
+    hold: dict[str, dict[str, str]]
 
     @model_validator(mode="after")
     def _disjoint(self) -> Rules:
         both = sorted(set(self.vary) & set(self.fixed))
         if both:
             raise ValueError(f"columns both varied and fixed: {', '.join(both)}")
+        for variant, columns in self.hold.items():
+            unknown = sorted(set(columns) - set(self.vary))
+            if unknown:
+                raise ValueError(f"hold.{variant}: not varied columns: {', '.join(unknown)}")
         return self
 
 
@@ -189,7 +198,7 @@ def _write(value: Fraction, book: Any, step: Fraction, unit: str, kind: str) -> 
 
 
 def variable_cells(
-    rules: Rules, row: Mapping[str, Any], where: str, texts: str
+    rules: Rules, row: Mapping[str, Any], where: str, texts: str, variant: str = ""
 ) -> tuple[list[tuple[str, str | None, Rule]], dict[str, str]]:
     """Return the cells that vary here (column, key in a mapping cell, rule) and why the others
     of the varied columns are held (null, zero, not a number, quoted by the sheet text)."""
@@ -201,9 +210,12 @@ def variable_cells(
         for key, value in items:
             name = column if key is None else f"{column}.{key}"
             parsed = _number(value, where)
+            quoted = [*rule.quoted, *([f"{key} =", f"{key}="] if key is not None else [])]
             if value is None:
                 continue
-            if any(q in texts for q in rule.quoted):
+            if column in rules.hold.get(variant, {}):
+                held[name] = rules.hold[variant][column]
+            elif any(q in texts for q in quoted):
                 held[name] = "quoted by the sheet's text"
             elif parsed is None:
                 held[name] = "not a number"
@@ -314,7 +326,7 @@ def draw(
     if unknown:
         raise ValueError(f"{rules_path(task_id)}: columns of variant {variant} neither "
                          f"varied nor fixed: {', '.join(unknown)}")  # fmt: skip
-    cells, held = variable_cells(rules, row, where, _sheet_texts(path))
+    cells, held = variable_cells(rules, row, where, _sheet_texts(path), variant)
     if not cells:
         raise ValueError(f"task {task_id}, variant {variant}: nothing to vary "
                          f"(held: {_counts(held) or 'no number in the varied columns'})")  # fmt: skip
@@ -348,6 +360,21 @@ def draw(
         f"task {task_id}, variant {variant}: no fresh data set passed the checks in "
         f"{rules.tries} candidates (student {student_id}); refused: {_counts(refused)}"
     )
+
+
+def fresh_variants(task_id: str) -> list[str]:
+    """Return the variants of a task whose rows have something to vary (table order)."""
+    from dynagrade.tasks.registry import get_task
+
+    task = get_task(task_id)
+    rules = load_rules(rules_path(task_id), task_id)
+    out = []
+    for variant in task.variant_ids():
+        path = task.path(variant)
+        row, where = book_row(Path(task.directory), path)
+        if variable_cells(rules, row, where, _sheet_texts(path), variant)[0]:
+            out.append(variant)
+    return out
 
 
 def _failed_checks(task: Any, file: Path) -> list[str]:

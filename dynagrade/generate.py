@@ -200,7 +200,12 @@ def generate(
             continue
         task = get_task(task_id)
         every = task.variant_ids()
-        chosen = assign(students, [v for v in every if v != "example"], seed, allowed=every)
+        drawn = [v for v in every if v != "example"]
+        if task_id in own:  # a variant whose sheet reasons with the book's numbers stays out
+            from dynagrade.fresh import fresh_variants
+
+            drawn = [v for v in fresh_variants(task_id) if v != "example"]
+        chosen = assign(students, drawn, seed, allowed=every)
         for student, variant in zip(students, chosen, strict=True):
             old = kept.pop(student.id, None)
             same_kind = old is not None and (old.fresh is None) != (task_id in own)

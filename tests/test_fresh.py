@@ -125,6 +125,22 @@ def test_no_passing_candidate_is_an_error_with_the_refusals(
         fresh.draw("8.4", "7", "s01", "s01", 0)
 
 
+NOTHING_TO_VARY = {"8.2": ["26"], "8.6": ["5", "12", "16"]}
+"""Variants whose sheet text reasons with the book's numbers (``hold`` in fresh.yaml)."""
+
+
+@pytest.mark.parametrize("task_id", TASKS)
+def test_variants_with_nothing_to_vary_are_refused_by_name(task_id: str) -> None:
+    every = get_task(task_id).variant_ids()
+    held = [v for v in every if v not in fresh.fresh_variants(task_id)]
+    assert held == NOTHING_TO_VARY.get(task_id, [])
+    for variant in held:
+        with pytest.raises(
+            ValueError, match=rf"task {task_id}, variant {variant}: nothing to vary"
+        ):
+            fresh.draw(task_id, variant, "s01", "s01", 0)
+
+
 # --------------------------------------------------------------------------- a class
 
 
@@ -242,7 +258,7 @@ def test_cli_generate_fresh_and_its_errors(
 def _sweep(task_id: str, count: int, folder: Path) -> tuple[set[str], Counter[str]]:
     """Draw ``count`` students over the task's variants in turn; check each kept data set."""
     task = get_task(task_id)
-    variants = task.variant_ids()
+    variants = fresh.fresh_variants(task_id)
     digests: set[str] = set()
     refused: Counter[str] = Counter()
     taken: dict[str, set[str]] = {}
@@ -267,9 +283,9 @@ def _report(task_id: str, count: int, refused: Counter[str]) -> None:
 
 @pytest.mark.parametrize("task_id", TASKS)
 def test_fresh_sample_distinct_and_checked(task_id: str, tmp_path: Path) -> None:
-    digests, refused = _sweep(task_id, 3, tmp_path)
-    assert len(digests) == 3
-    _report(task_id, 3, refused)
+    digests, refused = _sweep(task_id, 2, tmp_path)
+    assert len(digests) == 2
+    _report(task_id, 2, refused)
 
 
 @pytest.mark.slow

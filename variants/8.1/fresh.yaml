@@ -20,3 +20,4 @@ vary:
   P: {kind: force, spread: 0.2, step: "0.1"}
   M: {kind: mass, spread: 0.2, figures: 2}
 fixed: {}
+hold: {}

@@ -30,3 +30,9 @@ fixed:
   notes: "the row's text, as printed"
   corrections: "transcription notes, not data"
   doubts: "transcription notes, not data"
+hold:
+  "18": {m2: "the picture quotes the row (R2 = 25 cm, i2 = 22 cm, m2 = 2m)"}
+  "26": {m2: &a26 "the assumptions reason with the book's numbers (tension positive only while a1 < 8.03 m/s²)",
+         m3: *a26, m4: *a26, m5: *a26, R2: *a26, R3: *a26, i2: *a26, i3: *a26}
+  "29": {m2: &a29 "the assumptions reason with the book's numbers (net 0.0025 m g on the 15° face)",
+         m3: *a29, m4: *a29, alpha: *a29, beta: *a29, f: *a29, delta: *a29}

@@ -25,3 +25,4 @@ fixed:
   notes: "the row's text, as printed"
   corrections: "transcription notes, not data"
   doubts: "transcription notes, not data"
+hold: {}

@@ -21,3 +21,5 @@ fixed:
   supplementary_parsed: "the supplementary data read as relations between the drawn radii"
   corrections: "transcription notes, not data"
   doubts: "transcription notes, not data"
+hold:
+  "24": {G2: "the assumptions quote the row's note: G2 = G3 = G", G3: "the assumptions quote the row's note: G2 = G3 = G"}

@@ -35,3 +35,13 @@ fixed:
   notes: "the row's text, as printed"
   corrections: "transcription notes, not data"
   doubts: "transcription notes, not data"
+# Variants 5, 12 and 16 reason with the book's masses on the sheet, so they have nothing to vary:
+# generate --fresh refuses them (give those students another variant in the roster).
+hold:
+  "5": {m1: &a5 "the assumptions reason with the book's masses (pulled harder: 2mg on 2m + 2m + m)",
+        m2: *a5, m3: *a5, m4: *a5, m5: *a5, m6: *a5}
+  "12": {m1: &a12 "the assumptions reason with the book's masses (P < 4 m g (1 - 2f))",
+         m2: *a12, m3: *a12, m4: *a12, m5: *a12}
+  "16": {m1: &a16 "the assumptions quote the book's masses (the term 8 m g r cos φ)",
+         m2: *a16, m3: *a16, m4: *a16, m5: *a16}
+  example: {m3: "the assumptions quote it (thread 3 is heavy, m3 = 2m)"}
