@@ -51,7 +51,7 @@ def test_rules_cover_every_column_of_every_row(task_id: str) -> None:
 def test_rules_unknown_key_names_file_line_and_key(tmp_path: Path) -> None:
     path = tmp_path / "fresh.yaml"
     path.write_text('task: "8.4"\ntries: 5\nvary:\n  G1: {kind: multiple, spread: 0.2, '
-                    'step: "1/2", sprad: 1}\nfixed: {}\n')  # fmt: skip
+                    'step: "1/2", sprad: 1}\nfixed: {}\nhold: {}\n')  # fmt: skip
     with pytest.raises(ValueError, match=r"fresh\.yaml:4: vary\.G1\.sprad: Extra inputs"):
         fresh.load_rules(path, "8.4")
 
@@ -68,8 +68,16 @@ def test_rules_unknown_key_names_file_line_and_key(tmp_path: Path) -> None:
 )
 def test_rules_errors(tmp_path: Path, body: str, message: str) -> None:
     path = tmp_path / "fresh.yaml"
-    path.write_text(f'task: "8.4"\ntries: 5\n{body}\n')
+    path.write_text(f'task: "8.4"\ntries: 5\n{body}\nhold: {{}}\n')
     with pytest.raises(ValueError, match=message):
+        fresh.load_rules(path, "8.4")
+
+
+def test_rules_hold_only_varied_columns(tmp_path: Path) -> None:
+    path = tmp_path / "fresh.yaml"
+    path.write_text('task: "8.4"\ntries: 5\nvary: {G1: {kind: multiple, spread: 0.2, step: "1"}}\n'
+                    'fixed: {f: x}\nhold: {"3": {f: y}}\n')  # fmt: skip
+    with pytest.raises(ValueError, match=r"hold\.3: not varied columns: f"):
         fresh.load_rules(path, "8.4")
 
 
@@ -111,6 +119,7 @@ def test_nothing_to_vary_is_an_error_naming_task_and_variant(
     data = yaml.safe_load(text)
     data["fixed"] |= {k: "held for the test" for k in data["vary"]}
     data["vary"] = {}
+    data["hold"] = {}
     rules.write_text(yaml.safe_dump(data), encoding="utf-8")
     monkeypatch.setattr(fresh, "rules_path", lambda task_id: rules)
     with pytest.raises(ValueError, match=r"task 8\.4, variant 7: nothing to vary"):
