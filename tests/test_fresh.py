@@ -264,42 +264,60 @@ def test_cli_generate_fresh_and_its_errors(
 # --------------------------------------------------------------------------- 200 per task
 
 
-def _sweep(task_id: str, count: int, folder: Path) -> tuple[set[str], Counter[str]]:
-    """Draw ``count`` students over the task's variants in turn; check each kept data set."""
+def _sweep(task_id: str, count: int, folder: Path) -> tuple[set[str], Counter[str], list[str]]:
+    """Draw ``count`` students over the task's variants in turn; check each kept data set.
+
+    A variant whose distinct data sets run out (every candidate is the book's or another
+    student's) is reported as exhausted and the student takes the next variant.
+    """
     task = get_task(task_id)
     variants = fresh.fresh_variants(task_id)
     digests: set[str] = set()
     refused: Counter[str] = Counter()
     taken: dict[str, set[str]] = {}
+    exhausted: list[str] = []
+    turn = 0
     for n in range(count):
-        variant = variants[n % len(variants)]
-        mine = taken.setdefault(variant, set())
-        data, row, where = fresh.draw(
-            task_id, variant, f"s{n:03d}", f"s{n:03d}", 0, frozenset(mine)
-        )
+        while True:
+            open_ = [v for v in variants if v not in exhausted]
+            variant = open_[turn % len(open_)]
+            turn += 1
+            mine = taken.setdefault(variant, set())
+            try:
+                data, row, where = fresh.draw(
+                    task_id, variant, f"s{n:03d}", f"s{n:03d}", 0, frozenset(mine)
+                )
+            except ValueError as exc:
+                reasons = str(exc).split("refused: ", 1)[1]
+                kinds = {part.rsplit(":", 1)[0] for part in reasons.split(", ")}
+                assert kinds <= {"the book's data", "another student's data"}, str(exc)
+                exhausted.append(variant)
+                continue
+            break
         mine.add(data.digest)
         digests.add(data.digest)
         refused.update(data.refused)
         file = fresh.write_data(task_id, variant, row, where, folder / data.file)
         assert all(r.ok for r in task.check_file(file)), f"{task_id} v{variant} {data.values}"
-    return digests, refused
+    return digests, refused, exhausted
 
 
-def _report(task_id: str, count: int, refused: Counter[str]) -> None:
+def _report(task_id: str, count: int, refused: Counter[str], exhausted: list[str]) -> None:
     total = sum(refused.values())
-    print(f"\n{task_id}: {count} kept, {total} refused: {dict(sorted(refused.items()))}")
+    print(f"\n{task_id}: {count} kept, {total} refused: {dict(sorted(refused.items()))}; "
+          f"variants exhausted: {', '.join(exhausted) or 'none'}")  # fmt: skip
 
 
 @pytest.mark.parametrize("task_id", TASKS)
 def test_fresh_sample_distinct_and_checked(task_id: str, tmp_path: Path) -> None:
-    digests, refused = _sweep(task_id, 2, tmp_path)
+    digests, refused, exhausted = _sweep(task_id, 2, tmp_path)
     assert len(digests) == 2
-    _report(task_id, 2, refused)
+    _report(task_id, 2, refused, exhausted)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("task_id", TASKS)
 def test_fresh_200_distinct_and_checked(task_id: str, tmp_path: Path) -> None:
-    digests, refused = _sweep(task_id, 200, tmp_path)
+    digests, refused, exhausted = _sweep(task_id, 200, tmp_path)
     assert len(digests) == 200
-    _report(task_id, 200, refused)
+    _report(task_id, 200, refused, exhausted)
