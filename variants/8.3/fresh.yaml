@@ -25,4 +25,5 @@ fixed:
   notes: "the row's text, as printed"
   corrections: "transcription notes, not data"
   doubts: "transcription notes, not data"
-hold: {}
+hold:
+  "20": {dimensions: "OA = AB = AC = 50 cm, drawn equal: changed apart they failed the check 'hand computation agrees' in 60 of 60 candidates"}
