@@ -362,19 +362,50 @@ def draw(
     )
 
 
-def fresh_variants(task_id: str) -> list[str]:
-    """Return the variants of a task whose rows have something to vary (table order)."""
+HEADROOM = 3
+"""A variant joins a fresh class only with this many distinct data sets per student it gets:
+the checks refuse some candidates, and two students of a variant never share numbers."""
+
+
+def capacity(row: Mapping[str, Any], cells: list[tuple[str, str | None, Rule]], where: str) -> int:
+    """Return how many distinct rows the candidate stream can give (the book's row included)."""
+    count = 1
+    for column, key, rule in cells:
+        book = row[column] if key is None else row[column][key]
+        value, _ = _number(book, where)  # type: ignore[misc]
+        step = rule.rounding(value)
+        low = max(step, round(value * Fraction(1 - rule.spread) / step) * step)
+        high = max(step, round(value * Fraction(1 + rule.spread) / step) * step)
+        count *= int((high - low) / step) + 1
+    return count
+
+
+def fresh_variants(task_id: str, students: int = 0) -> list[str]:
+    """Return the variants of a task that a fresh class of ``students`` draws from (table order).
+
+    A variant stays out when its row has nothing to vary, or when it has fewer distinct data
+    sets than :data:`HEADROOM` times the students it would get (an even share of the class), so
+    a large class never runs a variant out of numbers: 8.2 v18, which varies only m3, has three.
+    """
     from dynagrade.tasks.registry import get_task
 
     task = get_task(task_id)
     rules = load_rules(rules_path(task_id), task_id)
-    out = []
+    sizes = {}
     for variant in task.variant_ids():
         path = task.path(variant)
         row, where = book_row(Path(task.directory), path)
-        if variable_cells(rules, row, where, _sheet_texts(path), variant)[0]:
-            out.append(variant)
-    return out
+        cells = variable_cells(rules, row, where, _sheet_texts(path), variant)[0]
+        if cells:
+            sizes[variant] = capacity(row, cells, where) - 1  # the book's own row is refused
+    while sizes:  # dropping a small variant gives the others more students: look again
+        share = -(-students // max(1, len([v for v in sizes if v != "example"]))) if students else 0
+        small = [v for v, n in sizes.items() if n < HEADROOM * share]
+        if not small:
+            break
+        for variant in small:
+            del sizes[variant]
+    return list(sizes)
 
 
 def _failed_checks(task: Any, file: Path) -> list[str]:

@@ -204,7 +204,7 @@ def generate(
         if task_id in own:  # a variant whose sheet reasons with the book's numbers stays out
             from dynagrade.fresh import fresh_variants
 
-            drawn = [v for v in fresh_variants(task_id) if v != "example"]
+            drawn = [v for v in fresh_variants(task_id, len(students)) if v != "example"]
         chosen = assign(students, drawn, seed, allowed=every)
         for student, variant in zip(students, chosen, strict=True):
             old = kept.pop(student.id, None)

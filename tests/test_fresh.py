@@ -271,7 +271,7 @@ def _sweep(task_id: str, count: int, folder: Path) -> tuple[set[str], Counter[st
     student's) is reported as exhausted and the student takes the next variant.
     """
     task = get_task(task_id)
-    variants = fresh.fresh_variants(task_id)
+    variants = [v for v in fresh.fresh_variants(task_id, count) if v != "example"]
     digests: set[str] = set()
     refused: Counter[str] = Counter()
     taken: dict[str, set[str]] = {}

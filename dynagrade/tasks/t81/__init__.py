@@ -25,10 +25,14 @@ class Task81:
         self.answer_help = self.text.answer_help
 
     def variant_ids(self) -> list[str]:
-        """Return the variants on disk, in table order (``example`` last)."""
-        ids = [p.stem for p in self.directory.glob("*.yaml") if p.stem not in ("schemes", "task")]
-        numbered = sorted(int(i[1:]) for i in ids if i.startswith("v") and i[1:].isdigit())
-        return [str(n) for n in numbered] + sorted(i for i in ids if not i.startswith("v"))
+        """Return the variants on disk (``vNN.yaml``), in table order, then ``example``.
+
+        Only those names: the folder also holds the task's shared files (``task.yaml``,
+        ``schemes.yaml``, ``fresh.yaml``), which are not variants.
+        """
+        from dynagrade.tasks.common import variant_ids
+
+        return variant_ids(self.directory)
 
     def path(self, variant: str) -> Path:
         """Return the file of a bundled variant."""
