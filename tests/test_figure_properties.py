@@ -117,22 +117,38 @@ def _bearings(items: list[svgread.Drawn]) -> list[list[tuple[float, float]]]:
             if i.role == "support" and (i.name or "").startswith("axle-") and i.tag == "polygon"]  # fmt: skip
 
 
-def test_no_bearing_stands_inside_a_fixed_ring() -> None:
+def _rings_checked(task: str, variant: str) -> int:
+    """Assert no bearing of the figure lies inside a fixed ring; return how many rings it has."""
+    items = _items(task, variant)
+    rings = 0
+    for fixed in [(i.name or "")[len("fixed-"):] for i in items
+                  if i.role == "support" and (i.name or "").startswith("fixed-")]:  # fmt: skip
+        circles = [i.element for i in items
+                   if i.role == "body" and i.name == fixed and i.tag == "circle"]  # fmt: skip
+        ring = max(circles, key=lambda c: float(c.get("r", "0")))
+        cx, cy, r = (float(ring.get(k, "0")) for k in ("cx", "cy", "r"))
+        rings += 1
+        for triangle in _bearings(items):
+            assert all(math.dist(p, (cx, cy)) > r for p in triangle), (task, variant)
+    return rings
+
+
+PLANETARY = ["5", "16", "18", "22", "25"]
+"""The 8.2 variants whose scene has a fixed ring (the planetary gears)."""
+
+
+@pytest.mark.parametrize("variant", PLANETARY)
+def test_no_bearing_stands_inside_a_fixed_ring(variant: str) -> None:
     """8.2's planetary gears: the sun's axle is borne outside the fixed ring (the frame), not on
     a bearing drawn inside it among the wheels."""
-    rings = 0
-    for task, variant in CASES:
-        items = _items(task, variant)
-        for fixed in [(i.name or "")[len("fixed-"):] for i in items
-                      if i.role == "support" and (i.name or "").startswith("fixed-")]:  # fmt: skip
-            circles = [i.element for i in items
-                       if i.role == "body" and i.name == fixed and i.tag == "circle"]  # fmt: skip
-            ring = max(circles, key=lambda c: float(c.get("r", "0")))
-            cx, cy, r = (float(ring.get(k, "0")) for k in ("cx", "cy", "r"))
-            rings += 1
-            for triangle in _bearings(items):
-                assert all(math.dist(p, (cx, cy)) > r for p in triangle), (task, variant)
-    assert rings >= 5  # 8.2 v5, v16, v18, v22, v25
+    assert _rings_checked("8.2", variant) >= 1
+
+
+@pytest.mark.slow
+def test_no_bearing_stands_inside_a_fixed_ring_in_any_figure() -> None:
+    """The same over all 155 figures; the rings found are exactly the planetary gears'."""
+    found = [(t, v) for t, v in CASES if _rings_checked(t, v)]
+    assert found == [("8.2", v) for v in PLANETARY]
 
 
 @pytest.mark.parametrize(("task", "variant"), [("8.5", "20"), ("8.5", "6"), ("8.4", "example")])

@@ -141,7 +141,8 @@ NOTHING_TO_VARY = {"8.2": ["26"], "8.6": ["5", "12", "16"]}
 @pytest.mark.parametrize("task_id", TASKS)
 def test_variants_with_nothing_to_vary_are_refused_by_name(task_id: str) -> None:
     every = get_task(task_id).variant_ids()
-    held = [v for v in every if v not in fresh.fresh_variants(task_id)]
+    drawn = fresh.fresh_variants(task_id)
+    held = [v for v in every if v not in drawn]
     assert held == NOTHING_TO_VARY.get(task_id, [])
     for variant in held:
         with pytest.raises(
