@@ -703,13 +703,7 @@ def _commit_feedback(feedback_dir: Path, feedback: Mapping[str, str]) -> None:
     shutil.rmtree(staging)  # now the old feedback
 
 
-_NEW_FILE_FLAGS = (
-    os.O_WRONLY
-    | os.O_CREAT
-    | os.O_EXCL
-    | getattr(os, "O_NOFOLLOW", 0)
-    | getattr(os, "O_CLOEXEC", 0)
-)
+_NEW_FILE_FLAGS = _TEMPORARY_FLAGS  # a new file, never through a link
 
 
 def _exchange(a: Path, b: Path) -> None:
