@@ -303,22 +303,34 @@ def _sweep(task_id: str, count: int, folder: Path) -> tuple[set[str], Counter[st
     return digests, refused, exhausted
 
 
-def _report(task_id: str, count: int, refused: Counter[str], exhausted: list[str]) -> None:
+def _report(
+    request: pytest.FixtureRequest,
+    task_id: str,
+    count: int,
+    refused: Counter[str],
+    exhausted: list[str],
+) -> None:
+    """Hand the refusal counts to the run's summary (``conftest.pytest_terminal_summary``)."""
     total = sum(refused.values())
-    print(f"\n{task_id}: {count} kept, {total} refused: {dict(sorted(refused.items()))}; "
-          f"variants exhausted: {', '.join(exhausted) or 'none'}")  # fmt: skip
+    line = (f"{task_id}: {count} kept, {total} refused: {dict(sorted(refused.items()))}; "
+            f"variants exhausted: {', '.join(exhausted) or 'none'}")  # fmt: skip
+    request.node.user_properties.append(("fresh data", line))
 
 
 @pytest.mark.parametrize("task_id", TASKS)
-def test_fresh_sample_distinct_and_checked(task_id: str, tmp_path: Path) -> None:
+def test_fresh_sample_distinct_and_checked(
+    task_id: str, tmp_path: Path, request: pytest.FixtureRequest
+) -> None:
     digests, refused, exhausted = _sweep(task_id, 2, tmp_path)
     assert len(digests) == 2
-    _report(task_id, 2, refused, exhausted)
+    _report(request, task_id, 2, refused, exhausted)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("task_id", TASKS)
-def test_fresh_200_distinct_and_checked(task_id: str, tmp_path: Path) -> None:
+def test_fresh_200_distinct_and_checked(
+    task_id: str, tmp_path: Path, request: pytest.FixtureRequest
+) -> None:
     digests, refused, exhausted = _sweep(task_id, 200, tmp_path)
     assert len(digests) == 200
-    _report(task_id, 200, refused, exhausted)
+    _report(request, task_id, 200, refused, exhausted)
