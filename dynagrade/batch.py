@@ -37,15 +37,18 @@ from __future__ import annotations
 
 import difflib
 import itertools
-import json
 import os
 import shutil
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cache
 from pathlib import Path
 from types import MappingProxyType
 from typing import Literal
+
+from pydantic import TypeAdapter
+from typing_extensions import TypedDict  # pydantic reads typing's only from Python 3.12
 
 from dynagrade import gradebook, reports
 from dynagrade.copies import CopyCheckFailed, CopyIndex, Finding
@@ -485,8 +488,9 @@ def _write_outputs(
     manifest = grader.manifest
     written: list[Path] = []
     feedback = _feedback(grader, accounting)
-    _commit_feedback(out / "feedback", feedback)
-    written += [out / "feedback" / name for name in feedback]
+    feedback_dir = out / "feedback"
+    _commit_feedback(feedback_dir, feedback)
+    written += [feedback_dir / name for name in feedback]
     dialect = gradebook.EXCEL if excel else gradebook.PLAIN
     summary_rows = [
         reports.SummaryRow(r.status, r.reason, r.id, r.file, r.grade, r.task) for r in accounting
@@ -509,10 +513,10 @@ def _write_outputs(
     for task in manifest.tasks:
         text = gradebook.task_csv(manifest, task, rows, dialect)
         documents.append((f"gradebook-{task}.csv", text, dialect.encoding))
-    documents.append(("moodle.csv", gradebook.moodle_csv(manifest, rows), "utf-8"))
-    documents.append(
-        ("gradebook.csv", gradebook.course_csv(manifest, rows, dialect), dialect.encoding)
-    )
+    totals = gradebook.student_totals(manifest, rows)
+    documents.append(("moodle.csv", gradebook.moodle_csv(manifest, rows, totals=totals), "utf-8"))
+    course = gradebook.course_csv(manifest, rows, dialect, totals=totals)
+    documents.append(("gradebook.csv", course, dialect.encoding))
     for name, text, encoding in documents:  # the course gradebook last: the one people import
         path = out / name
         _write_if_changed(path, text, encoding=encoding)
@@ -569,23 +573,43 @@ _TEMPORARY_FLAGS = (
 )
 
 
+class _Record(TypedDict):
+    """One line of ``grades.json``."""
+
+    id: str | None
+    name: str | None
+    task: str | None
+    variant: str | None
+    file: str | None
+    status: str
+    reason: str
+    grade: Grade | None
+
+
+@cache
+def _record_json() -> TypeAdapter[_Record]:
+    return TypeAdapter(_Record)  # built on first use: a schema costs milliseconds at import
+
+
 def _grades_json(rows: list[Row]) -> str:
-    records = [
-        {
-            "id": row.id,
-            "name": row.name,
-            "task": row.task,
-            "variant": row.variant,
-            "file": row.file,
-            "status": row.status,
-            "reason": row.reason,
-            "grade": row.grade.model_dump(mode="json") if row.grade is not None else None,
-        }
-        for row in rows
-    ]
-    # One record a line: readable, diffable, and 5x faster than indent= (the C encoder).
-    lines = [json.dumps(record, ensure_ascii=False) for record in records]
+    # One record a line: readable and diffable; pydantic's encoder writes a Grade straight to
+    # JSON, 5x faster than model_dump and json.dumps.
+    encoder = _record_json()
+    lines = [encoder.dump_json(_record(row)).decode("utf-8") for row in rows]
     return "[\n" + ",\n".join(lines) + "\n]\n" if lines else "[]\n"
+
+
+def _record(row: Row) -> _Record:
+    return _Record(
+        id=row.id,
+        name=row.name,
+        task=row.task,
+        variant=row.variant,
+        file=row.file,
+        status=row.status,
+        reason=row.reason,
+        grade=row.grade,
+    )
 
 
 def _feedback(grader: _Grader, accounting: list[Row]) -> dict[str, str]:
@@ -685,11 +709,7 @@ def _commit_feedback(feedback_dir: Path, feedback: Mapping[str, str]) -> None:
         shutil.rmtree(staging)
     staging.mkdir()
     try:
-        for name, text in feedback.items():
-            # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
-            fd = os.open(staging / name, _NEW_FILE_FLAGS, 0o666)
-            with os.fdopen(fd, "wb") as fh:
-                fh.write(_printable(text).encode("utf-8"))
+        _write_new_files(staging, feedback)
         if not feedback_dir.is_dir():
             os.replace(staging, feedback_dir)
             return
@@ -704,6 +724,34 @@ def _commit_feedback(feedback_dir: Path, feedback: Mapping[str, str]) -> None:
 
 
 _NEW_FILE_FLAGS = _TEMPORARY_FLAGS  # a new file, never through a link
+
+
+def _write_new_files(folder: Path, texts: Mapping[str, str]) -> None:
+    """Create each file of ``texts`` (name -> text) in the empty ``folder``, in UTF-8.
+
+    Names are opened relative to the folder's descriptor and written with ``os.write``: a
+    third of the time of a path and a file object per file (a class is a thousand files).
+    """
+    at = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0)) if _DIR_FD else None
+    try:
+        for name, text in texts.items():
+            # O_CREAT applies the umask to 0o666, as an ordinary open does (0644 under 0022).
+            if at is None:
+                fd = os.open(folder / name, _NEW_FILE_FLAGS, 0o666)
+            else:
+                fd = os.open(name, _NEW_FILE_FLAGS, 0o666, dir_fd=at)
+            try:
+                data = memoryview(_printable(text).encode("utf-8"))
+                while data:
+                    data = data[os.write(fd, data) :]
+            finally:
+                os.close(fd)
+    finally:
+        if at is not None:
+            os.close(at)
+
+
+_DIR_FD = os.open in os.supports_dir_fd  # POSIX; on Windows each file is opened by its path
 
 
 def _exchange(a: Path, b: Path) -> None:

@@ -421,6 +421,7 @@ class _Builder:
 
     def __init__(self, source: str, variables: frozenset[str], max_nodes: int = MAX_NODES) -> None:
         self.source = source
+        self.single_ascii_line = source.isascii() and "\n" not in source and "\r" not in source
         self.variables = variables
         self.nodes = 0
         self.max_nodes = max_nodes
@@ -455,7 +456,7 @@ class _Builder:
         value = node.value
         if type(value) not in (int, float):
             raise ExprError(f"{_describe(node)} is not allowed in an expression")
-        text = ast.get_source_segment(self.source, node) or ""
+        text = self._segment(node)
         if re.fullmatch(r"[\d.]+[eE][+-]?\d{4,}", text):
             raise ExprError(f"number {text!r} is out of range")
         if not _DECIMAL.fullmatch(text):
@@ -463,6 +464,13 @@ class _Builder:
         if not math.isfinite(float(text)):
             raise ExprError(f"number {text!r} is too large")
         return Number(text)
+
+    def _segment(self, node: ast.expr) -> str:
+        """The source text of a node; a slice where offsets are characters (one ASCII line),
+        since ``ast.get_source_segment`` splits the whole source into lines on every call."""
+        if self.single_ascii_line:
+            return self.source[node.col_offset : node.end_col_offset]
+        return ast.get_source_segment(self.source, node) or ""
 
     def _name(self, name: str) -> Name:
         if name in self.variables or name in CONSTANTS:

@@ -139,15 +139,24 @@ def student_totals(manifest: Manifest, rows: Sequence[Row]) -> list[StudentTotal
     return list(out.values())
 
 
-def course_csv(manifest: Manifest, rows: Sequence[Row], dialect: Dialect = PLAIN) -> str:
-    """Return ``gradebook.csv``: one row per student, score/max/percent per task, the total."""
+def course_csv(
+    manifest: Manifest,
+    rows: Sequence[Row],
+    dialect: Dialect = PLAIN,
+    *,
+    totals: Sequence[StudentTotal] | None = None,
+) -> str:
+    """Return ``gradebook.csv``: one row per student, score/max/percent per task, the total.
+
+    ``totals``: :func:`student_totals` of the rows, when the caller has them already.
+    """
     writer, buffer = _writer(dialect)
     emails = any(a.email for a in manifest.students)
     header = ["id", "name", *(["email"] if emails else [])]
     for task in manifest.tasks:
         header += [f"{task} score", f"{task} max", f"{task} %"]
     writer.writerow([*header, "total", "total max", "total %", "notes"])
-    for s in student_totals(manifest, rows):
+    for s in totals if totals is not None else student_totals(manifest, rows):
         cells = [_cell(s.id), _cell(s.name), *([_cell(s.email)] if emails else [])]
         for task in manifest.tasks:
             if task not in s.maxima:
@@ -170,7 +179,9 @@ def course_csv(manifest: Manifest, rows: Sequence[Row], dialect: Dialect = PLAIN
     return buffer.getvalue()
 
 
-def moodle_csv(manifest: Manifest, rows: Sequence[Row]) -> str:
+def moodle_csv(
+    manifest: Manifest, rows: Sequence[Row], *, totals: Sequence[StudentTotal] | None = None
+) -> str:
     """Return ``moodle.csv`` for Moodle's grade import (plain CSV, UTF-8, percentages)."""
     writer, buffer = _writer(PLAIN)
     emails = any(a.email for a in manifest.students)
@@ -181,7 +192,7 @@ def moodle_csv(manifest: Manifest, rows: Sequence[Row]) -> str:
             *(f"Task {t}" for t in manifest.tasks),
         ]
     )
-    for s in student_totals(manifest, rows):
+    for s in totals if totals is not None else student_totals(manifest, rows):
         cells = [_cell(s.id), *([_cell(s.email)] if emails else [])]
         for task in manifest.tasks:
             score = s.scores.get(task)

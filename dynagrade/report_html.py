@@ -93,12 +93,13 @@ def task_stats(
         value = 100.0 * r.grade.score / r.grade.max_score if r.grade.max_score > 0 else 0.0
         percents.append(value)
         by_variant.setdefault(r.variant, []).append(value)
-    answers = []
-    for name in answer_names(manifest, task):
-        verdicts = [v for r in graded if r.grade for v in r.grade.verdicts if v.name == name]
-        answers.append(
-            AnswerRate(name, len(verdicts), sum(v.status == "correct" for v in verdicts))
-        )
+    asked: Counter[str] = Counter()
+    right: Counter[str] = Counter()
+    for r in graded:
+        for v in r.grade.verdicts if r.grade else ():
+            asked[v.name] += 1
+            right[v.name] += v.status == "correct"
+    answers = [AnswerRate(name, asked[name], right[name]) for name in answer_names(manifest, task)]
     mistakes = Counter(
         v.mistake for r in graded if r.grade for v in r.grade.verdicts if v.mistake is not None
     )

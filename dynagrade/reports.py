@@ -67,6 +67,7 @@ _md_cached = lru_cache(maxsize=4096)(_md)
 _code_cached = lru_cache(maxsize=4096)(_code)
 
 
+@lru_cache(maxsize=1024)  # a class has few distinct scores, and every gradebook cell asks
 def number(value: float) -> str:
     """Format a score for people and for the gradebook: ``1``, ``0.5``, ``2.25``."""
     text = f"{value:.6f}".rstrip("0").rstrip(".")

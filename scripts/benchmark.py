@@ -308,6 +308,21 @@ def _scaled(key, answers: dict[str, str], names, factor: float) -> None:
             answers[name] = f"{factor * a.value:.4g} {a.unit}".strip()
 
 
+def _own_digits(answers: dict[str, str], student: int) -> None:
+    """Give each student's numbers digits of their own, as a class writes them: a relative
+    change of at most 0.4 %, inside the 1 % tolerance, in 41 steps, written to 6 figures.
+    Without it, the 33 students of a variant write the same texts, and a cache of read
+    answers would make grading look faster than it is for a real class."""
+    factor = 1 + (student % 41 - 20) * 2e-4
+    for name, text in answers.items():
+        number, _, unit = text.partition(" ")
+        try:
+            value = float(number)
+        except ValueError:
+            continue  # an expression or equations: kept
+        answers[name] = f"{factor * value:.6g} {unit}".strip()
+
+
 def write_submissions(manifest, folder: Path) -> dict[str, int]:
     """Write one file per student (as dynagrade/demo.py does); return how many of each kind.
 
@@ -342,6 +357,7 @@ def write_submissions(manifest, folder: Path) -> dict[str, int]:
                 _scaled(key, answers, key.answers, 1.3)
         elif kind == "wrong":
             _scaled(key, answers, key.answers, 1.5)
+        _own_digits(answers, i)
         path.write_text(submission_text(s.id, s.task, s.variant, answers), encoding="utf-8")
     return counts
 
@@ -349,6 +365,7 @@ def write_submissions(manifest, folder: Path) -> dict[str, int]:
 def throughput(files: list[Path], manifest, scratch: Path, runs: int) -> dict:
     """Files per second: (a) read + parse, (b) grade_folder with outputs, (c) grade_file."""
     from dynagrade.batch import grade_file, grade_folder
+    from dynagrade.grading.compare import forget_answers
     from dynagrade.grading.grade import SubmissionRejected, read_submission_with_notes
 
     def read_parse() -> None:
@@ -359,6 +376,7 @@ def throughput(files: list[Path], manifest, scratch: Path, runs: int) -> dict:
     statuses: dict[str, int] = {}
 
     def batch(i: int) -> None:
+        forget_answers()  # each run reads its answers afresh, as a new process does
         result = grade_folder(files[0].parent, manifest, scratch / f"out{i}")
         statuses.clear()
         statuses.update(result.counts)
@@ -1358,6 +1376,8 @@ def _grading_profile(folder: Path, manifest, scratch: Path) -> list[tuple[str, f
         "  feedback texts (render)": (("batch.py", "_feedback"),),
         "  feedback folder (write, one exchange)": (("batch.py", "_commit_feedback"),),
         "  report.html": (("report_html.py", "render"),),
+        "  gradebooks (render)": (("gradebook.py", "task_csv"), ("gradebook.py", "course_csv"), ("gradebook.py", "moodle_csv")),
+        "  grades.json, summary.md (render)": (("batch.py", "_grades_json"), ("reports.py", "summary_markdown")),
         "  gradebooks, grades.json, summary.md (atomic writes)": (("batch.py", "_write_if_changed"),),
     }  # fmt: skip
     out = []
@@ -1480,6 +1500,7 @@ def install_figures(
     if "grade" in sections:
         print("4/4 grading a folder of 1000 files vs libyaml alone ...", flush=True)
         from dynagrade.batch import grade_folder
+        from dynagrade.grading.compare import forget_answers
         from dynagrade.manifest import load_manifest
 
         classroom = tmp / "class-1000"
@@ -1505,19 +1526,33 @@ def install_figures(
             return time.perf_counter() - t0
 
         def folder_grade() -> float:
+            forget_answers()  # each run reads its answers afresh, as a new process does
             CPU_SECONDS.append(-time.process_time())
             t0 = time.perf_counter()
             grade_folder(folder, manifest, tmp / f"graded-{time.time_ns()}")
             CPU_SECONDS[-1] += time.process_time()
             return time.perf_counter() - t0
 
-        parse = _median_of(runs, libyaml)
-        graded = _median_of(runs, folder_grade)
+        # In pairs, one of each in turn: this machine's speed drifts by +-30 % from one second
+        # to the next, and a pair sees the same drift. At least 9 pairs.
+        libyaml(), folder_grade()  # warm: the file cache, the units, the expression parser
+        mark = len(CPU_SECONDS)
+        pairs = [(libyaml(), folder_grade()) for _ in range(max(runs, 9))]
+        cpu = list(zip(CPU_SECONDS[mark::2], CPU_SECONDS[mark + 1 :: 2], strict=True))
+        parse_s, graded_s = [p for p, _ in pairs], [g for _, g in pairs]
+
+        def medians(wall: list[float], cpu_s: list[float]) -> dict:
+            return {"runs_s": wall, "median_s": statistics.median(wall),
+                    "cpu_median_s": statistics.median(cpu_s)}  # fmt: skip
+
         result["grading"] = {
-            "files": len(files), "libyaml_parse": parse, "grade_folder": graded,
-            "ratio": graded["median_s"] / parse["median_s"],
-            "cpu_ratio": graded["cpu_median_s"] / parse["cpu_median_s"], "loader": loader.__name__,
-            "profile_s": _grading_profile(folder, manifest, tmp),
+            "files": len(files),
+            "libyaml_parse": medians(parse_s, [p for p, _ in cpu]),
+            "grade_folder": medians(graded_s, [g for _, g in cpu]),
+            "ratio": statistics.median(g / p for p, g in pairs),
+            "cpu_ratio": statistics.median(g / p for p, g in cpu),
+            "fastest_ratio": min(graded_s) / min(parse_s),
+            "loader": loader.__name__, "profile_s": _grading_profile(folder, manifest, tmp),
         }  # fmt: skip
     result["loadavg_at_end"] = os.getloadavg() if hasattr(os, "getloadavg") else None
     out.mkdir(parents=True, exist_ok=True)
@@ -1563,9 +1598,9 @@ def print_install(r: dict) -> None:
               f"| {pj['longest'][2]:.1f} s ({pj['longest'][0]} {pj['longest'][1]}) / "
               f"{pj['total_cpu_s']:.0f} s / {pj['import_cpu_s']:.1f} s: bound {pj['bound_2']:.2f}× | |")  # fmt: skip
     if gr:
-        print(f"| grade {gr['files']} files / libyaml parse | {gr['grade_folder']['median_s']:.2f} s / "
-              f"{gr['libyaml_parse']['median_s']:.2f} s = {gr['ratio']:.1f}× | "
-              f"{gr['cpu_ratio']:.1f}× | ≤ 5× |")  # fmt: skip
+        print(f"| grade {gr['files']} files / libyaml parse, in pairs | {gr['grade_folder']['median_s']:.2f} s / "
+              f"{gr['libyaml_parse']['median_s']:.2f} s; median of the pairs' ratios {gr['ratio']:.1f}× "
+              f"(fastest / fastest {gr['fastest_ratio']:.1f}×) | {gr['cpu_ratio']:.1f}× | ≤ 5× |")  # fmt: skip
         for label, secs in gr["profile_s"]:
             print(f"    {label}: {secs:.2f} s (profiled)")
 

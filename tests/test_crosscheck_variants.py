@@ -21,6 +21,7 @@ from dynagrade.tasks.t82.solver import values as values82
 from dynagrade.tasks.t84.scene import table as table84
 from dynagrade.tasks.t84.scene import values as values84
 from tests import test_primitives as primitives
+from tests.sweep import variants
 from tests.test_scene_engine import G_SI, SCENES, velocity_terms
 
 SAMPLE_82 = ["1", "4", "5", "14", "17", "22", "example"]
@@ -44,7 +45,9 @@ def _compare(model, values, points) -> None:  # type: ignore[no-untyped-def]
                     assert float(x) == pytest.approx(float(y), rel=1e-9, abs=1e-11)
 
 
-@pytest.mark.parametrize("variant", SAMPLE_82)
+@pytest.mark.parametrize(
+    "variant", variants(SAMPLE_82, every=len(SAMPLE_82), always=("1", "14", "example"))
+)
 def test_82_engine_agrees_with_mechanics(variant):
     path = T82.load(variant)
     var, model = model82(path)

@@ -208,3 +208,44 @@ def test_expression_wrong_message_names_where() -> None:
     verdict = compare_expression(PATH, "0.68*x + 0.1*x^2")
     assert verdict.message.startswith("your expression differs from the reference by more than 1 %")
     assert verdict.expected == "0.58*x + 0.1*x^2 (m)"
+
+
+# --------------------------------------------------------------------------- read once
+
+
+def test_an_answer_read_again_gives_the_same_verdict_right_or_refused() -> None:
+    """Reads are cached per text (grading, the mistake, the copy check each ask); a cached
+    refusal is raised afresh, with the same message, however often it is asked."""
+    from dynagrade.grading.compare import _read_cached, forget_answers, read_quantity
+    from dynagrade.grading.quantity import AnswerInvalid
+
+    forget_answers()
+    answer = QuantityAnswer(name="v", label="v", value=2.0, unit="m/s", display_unit="m/s")
+    for raw in ("2.0 m/s", "7 km/h", "2 furlongs", "", "x" * 101):
+        first = compare_quantity(answer, raw, ACCEPT)
+        assert compare_quantity(answer, raw, ACCEPT) == first
+    assert _read_cached.cache_info().hits > 0
+    messages = set()
+    for _ in range(3):
+        with pytest.raises(AnswerInvalid) as refused:
+            read_quantity(answer, "2 furlongs", ACCEPT)
+        messages.add(refused.value.message)
+        assert refused.value.__traceback__ is not None
+        assert len(list(_walk(refused.value.__traceback__))) < 5  # not one more frame a raise
+    assert len(messages) == 1
+
+
+def test_a_text_too_long_for_any_answer_is_never_kept() -> None:
+    from dynagrade.grading.compare import _read_cached, forget_answers
+
+    forget_answers()
+    answer = QuantityAnswer(name="v", label="v", value=2.0, unit="m/s", display_unit="m/s")
+    huge = "2" * 60_000 + " m/s"  # a 60 KB answer: refused as too long, and not cached
+    assert compare_quantity(answer, huge, ACCEPT).note == "too-long"
+    assert _read_cached.cache_info().currsize == 0
+
+
+def _walk(tb):  # type: ignore[no-untyped-def]
+    while tb is not None:
+        yield tb
+        tb = tb.tb_next

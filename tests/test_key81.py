@@ -10,9 +10,10 @@ from dynagrade.models import QuantityAnswer
 from dynagrade.tasks.t81.key import answer_key, path_domain
 from dynagrade.tasks.t81.solver import solve
 from tests.conftest import VARIANTS_81
+from tests.sweep import variants
 
 
-@pytest.mark.parametrize("variant", VARIANTS_81)
+@pytest.mark.parametrize("variant", variants(VARIANTS_81))
 def test_key_answers_what_the_variant_asks(task81, variant):
     scene = task81.load(variant)
     key = answer_key(scene)

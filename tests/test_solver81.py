@@ -21,9 +21,22 @@ def test_all_31_variants_are_bundled():
     assert VARIANTS_81[-1] == "example"
 
 
+class _Exact(dict):  # type: ignore[type-arg]
+    """Each variant's exact solution, solved when a test first asks for it: the xdist workers
+    share the variants out, and none solves all 31 (~5 CPU-s)."""
+
+    def __init__(self, task) -> None:  # type: ignore[no-untyped-def]
+        super().__init__()
+        self.task = task
+
+    def __missing__(self, variant: str):  # type: ignore[no-untyped-def]
+        self[variant] = solve(self.task.load(variant), "exact")
+        return self[variant]
+
+
 @pytest.fixture(scope="module")
 def exact(task81):
-    return {v: solve(task81.load(v), "exact") for v in VARIANTS_81}
+    return _Exact(task81)
 
 
 @pytest.mark.parametrize("variant", VARIANTS_81)

@@ -10,6 +10,7 @@ import pytest
 from dynagrade.tasks.t82 import TASK
 from dynagrade.tasks.t82.check import check_file
 from dynagrade.tasks.t82.solver import solve
+from tests.sweep import variants
 
 VARIANTS = TASK.variant_ids()
 G = 9.81
@@ -24,7 +25,7 @@ def test_every_check_passes(variant):
     assert {"moves", "integration agrees", "sliding friction as stated"} <= names
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_energy_theorem_agrees_with_integration(variant):
     path = TASK.load(variant)
     energy, ode = solve(path, "energy"), solve(path, "ode")

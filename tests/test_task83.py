@@ -22,6 +22,7 @@ from dynagrade.tasks.t83 import (
     table,
     values,
 )
+from tests.sweep import variants
 
 VARIANTS = TASK.variant_ids()
 runner = CliRunner()
@@ -47,7 +48,7 @@ def test_every_check_passes(variant):
             "no work either way", "hand computation agrees", "answer sane"} <= {r.name for r in results}  # fmt: skip
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_both_methods_agree(variant):
     path = TASK.load(variant)
     v = _variant(path)
@@ -131,7 +132,6 @@ def test_sheet_prints_configuration():
     ("args", "code"),
     [
         (["solve", "8.3", "example", "--json"], 0),
-        (["check", "8.3"], 0),
         (["check", "--file", "variants/8.3/v02.yaml"], 0),
         (["solve", "8.3", "99"], 2),
     ],

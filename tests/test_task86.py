@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import mpmath
 import pytest
 import sympy as sp
 from typer.testing import CliRunner
@@ -14,6 +15,7 @@ from dynagrade.grading.equations import compare_equations, split_equations
 from dynagrade.models import EquationsAnswer, ExpressionAnswer
 from dynagrade.tasks.t86 import TASK, check_file, solve
 from dynagrade.tasks.t86.solver import answers
+from tests.sweep import variants
 
 DIR = Path(__file__).resolve().parents[1] / "variants" / "8.6"
 VARIANTS = TASK.variant_ids()
@@ -33,7 +35,7 @@ def test_every_check_passes(variant: str) -> None:
     assert not failed
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_equivalent_systems_grade_as_right_and_a_slip_as_wrong(variant: str) -> None:
     key = answers(path(variant))["equations"]
     assert isinstance(key, EquationsAnswer)
@@ -50,7 +52,7 @@ def test_equivalent_systems_grade_as_right_and_a_slip_as_wrong(variant: str) -> 
         assert compare_equations(key, f"{left} = 0; {second}").status == "wrong"
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_laws_grade_as_right_and_off_by_ten_percent_as_wrong(variant: str) -> None:
     laws = [a for a in answers(path(variant)).values() if isinstance(a, ExpressionAnswer)]
     sol = solve(path(variant))
@@ -118,9 +120,12 @@ def test_example_laws_solve_the_equations() -> None:
         state
     )
     numbers = dict(sol.numbers)
-    for t in (0.1, 0.5, 1.0):
-        values = [float(e.subs(numbers).subs(T, t)) for e in residual]
-        assert max(abs(v) for v in values) < 1e-8
+    # mpmath at 30 digits: the laws' nested roots cancel to ~1e-30; sympy's subs took ~9 s.
+    residual_at = sp.lambdify([T, *numbers], list(residual), modules="mpmath")
+    with mpmath.workdps(30):
+        for t in (0.1, 0.5, 1.0):
+            values = residual_at(mpmath.mpf(t), *(mpmath.mpf(v) for v in numbers.values()))
+            assert max(abs(v) for v in values) < 1e-20
     assert float(x1.subs(T, 0)) == 0.0
     assert float(sp.diff(x2, T).subs(T, 0).subs(numbers)) == pytest.approx(
         numbers[sp.Symbol("xdot20", positive=True)]
@@ -174,7 +179,7 @@ def test_friction_that_holds_is_reported_not_given_a_sense(tmp_path: Path) -> No
     assert "friction holds body 1" in checks[0].message
 
 
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_a_classic_mistake_is_named(variant: str) -> None:
     """Each mistake model the key carries (wheels' inertia, friction or viscosity forgotten,
     viscosity on the absolute velocity) is recognised when a student makes it."""

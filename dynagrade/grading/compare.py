@@ -18,9 +18,10 @@ from functools import lru_cache, partial
 
 import numpy as np
 
-from dynagrade.expr import LAW_LENGTH, LAW_NODES, Expr, ExprError, Negative, parse
+from dynagrade.expr import LAW_LENGTH, LAW_NODES, MAX_LENGTH, Expr, ExprError, Negative, parse
 from dynagrade.grading.notation import expression_text, quantity_text
 from dynagrade.grading.quantity import (
+    MAX_ANSWER_LENGTH,
     AnswerInvalid,
     CyclicFrequencyGiven,
     parse_multiple,
@@ -105,13 +106,41 @@ def read_quantity(
     Raise :class:`~dynagrade.grading.quantity.CyclicFrequencyGiven` for Hz where 1/s is asked.
     """
     value = _scalar(raw)
-    notes: tuple[str, ...] = ()
-    if isinstance(value, str):
-        value, notes = quantity_text(value)
-    if answer.unit in SYMBOLIC_BASES:
-        return parse_multiple(value, answer.unit, policy=policy), notes
-    shown = parse_quantity(value, expected_unit=answer.display_unit, policy=policy)
-    return _convert(shown, answer.display_unit, answer.unit), notes
+    reader = _read_cached if _cacheable(value, MAX_ANSWER_LENGTH) else _read_cached.__wrapped__
+    read = reader(value, answer.unit, answer.display_unit, policy)
+    if isinstance(read, AnswerInvalid):
+        raise read.with_traceback(None)  # the one instance, raised afresh
+    return read
+
+
+def _cacheable(value: object, limit: int) -> bool:
+    """Tell whether a read may be kept: never a text over the length any answer may have (it
+    is refused as too long), so a batch of huge files cannot fill the memory with them."""
+    return not isinstance(value, str) or len(value) <= limit
+
+
+def forget_answers() -> None:
+    """Empty the caches of what students wrote (a benchmark's runs each start afresh)."""
+    _read_cached.cache_clear()
+    _read_expression_cached.cache_clear()
+
+
+@lru_cache(maxsize=4096, typed=True)
+def _read_cached(
+    value: str | int | float, unit: str, display_unit: str, policy: UnitPolicy
+) -> tuple[float, tuple[str, ...]] | AnswerInvalid:
+    """Read a value once (grading, naming the mistake and the copy check each ask for it,
+    and students of one variant often write the same text); AnswerInvalid is returned."""
+    try:
+        notes: tuple[str, ...] = ()
+        if isinstance(value, str):
+            value, notes = quantity_text(value)
+        if unit in SYMBOLIC_BASES:
+            return parse_multiple(value, unit, policy=policy), notes
+        shown = parse_quantity(value, expected_unit=display_unit, policy=policy)
+        return _convert(shown, display_unit, unit), notes
+    except AnswerInvalid as error:
+        return error
 
 
 def compare_quantity(answer: QuantityAnswer, raw: object, policy: UnitPolicy) -> Verdict:
@@ -326,10 +355,31 @@ def _prepare(
 
 def read_expression(answer: ExpressionAnswer, raw: object) -> tuple[Expr, tuple[str, ...]]:
     """Parse a submitted expression in the answer's names; raise AnswerInvalid or ExprError."""
-    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if answer.parameters else {}
     names = frozenset({answer.variable, *answer.parameters})
-    text, notes = expression_text(str(_scalar(raw)))
-    return parse(_strip_lhs(text, answer.variable, answer.name), names, **limits), notes
+    law = bool(answer.parameters)  # a law of 8.6: long by nature, with higher limits
+    text = str(_scalar(raw))
+    limit = LAW_LENGTH if law else MAX_LENGTH
+    reader = (
+        _read_expression_cached if _cacheable(text, limit) else _read_expression_cached.__wrapped__
+    )
+    read = reader(text, answer.variable, answer.name, names, law)
+    if isinstance(read, (AnswerInvalid, ExprError)):
+        raise read.with_traceback(None)  # the one instance, raised afresh
+    return read
+
+
+@lru_cache(maxsize=1024)
+def _read_expression_cached(
+    raw: str, variable: str, name: str, names: frozenset[str], law: bool
+) -> tuple[Expr, tuple[str, ...]] | AnswerInvalid | ExprError:
+    """Parse a submitted expression once (grading and the copy check both read it); the
+    error is returned.  An Expr is immutable, so one parse may serve both."""
+    limits = {"max_length": LAW_LENGTH, "max_nodes": LAW_NODES} if law else {}
+    try:
+        text, notes = expression_text(raw)
+        return parse(_strip_lhs(text, variable, name), names, **limits), notes
+    except (AnswerInvalid, ExprError) as error:
+        return error
 
 
 def expression_matches(prepared: PreparedExpression, student: Expr) -> bool:

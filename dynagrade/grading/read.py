@@ -41,6 +41,13 @@ _Base: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml is ~10x f
 class _TextLoader(_Base):  # type: ignore[misc, valid-type]
     """Safe YAML loading in which scalars stay text (only ``~``/empty/null become None)."""
 
+    def resolve(self, kind: type[yaml.Node], value: str, implicit: tuple[bool, bool]) -> str:
+        """Tag a node as the resolvers below do, without their regex per scalar: a plain
+        null word is null, every other scalar text."""
+        if kind is yaml.ScalarNode:
+            return _NULL_TAG if implicit[0] and value in _NULL_WORDS else _STR_TAG
+        return _SEQ_TAG if kind is yaml.SequenceNode else _MAP_TAG
+
 
 _TextLoader.yaml_implicit_resolvers = {
     first: [(tag, regex) for tag, regex in resolvers if tag == "tag:yaml.org,2002:null"]
@@ -183,6 +190,11 @@ def load_yaml(text: str, source: str) -> object:
         node = loader.get_single_node()
         if node is None:
             return None
+        if "&" not in text and not _SURROGATE.search(text):  # no anchor, so no alias
+            try:
+                return _plain(node, 1)
+            except _NotPlain:
+                pass
         _check_tree(node, source)
         return loader.construct_document(node)  # a SafeLoader: no arbitrary objects
     except yaml.YAMLError as error:
@@ -204,6 +216,50 @@ def _line(text: str, index: int) -> str:
 
 
 _SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+_NULL_TAG = "tag:yaml.org,2002:null"
+_STR_TAG = "tag:yaml.org,2002:str"
+_NULL_WORDS = frozenset(("", "~", "null", "Null", "NULL"))
+_TEXT_TAGS = frozenset(f"tag:yaml.org,2002:{tag}" for tag in STANDARD_TAGS)
+_MAP_TAG = "tag:yaml.org,2002:map"
+_SEQ_TAG = "tag:yaml.org,2002:seq"
+
+
+class _NotPlain(Exception):
+    """The tree needs the full checks (for their message) or the full constructor."""
+
+
+def _plain(node: yaml.Node, depth: int) -> object:
+    """Build the document of a plain tree in one pass: text, null, mappings and sequences.
+
+    What the tree may hold of anything else (another tag, a key given twice, a non-text key,
+    deep nesting, a lone surrogate) raises _NotPlain, and :func:`_check_tree` with PyYAML's
+    constructor take over: they name the problem, or build what this does not.  The caller
+    has made sure the text has no anchor, so no node is reached twice.  Several times faster
+    than PyYAML's constructor, which is most of reading a submission.
+    """
+    if isinstance(node, yaml.ScalarNode):
+        if node.tag == _NULL_TAG:
+            return None if node.value in _NULL_WORDS else node.value
+        if node.tag not in _TEXT_TAGS or (node.style == '"' and _SURROGATE.search(node.value)):
+            raise _NotPlain  # an escape in double quotes can make a surrogate
+        return node.value
+    if depth > MAX_YAML_DEPTH:
+        raise _NotPlain
+    if isinstance(node, yaml.MappingNode) and node.tag == _MAP_TAG:
+        mapping: dict[object, object] = {}
+        for key, value in node.value:
+            if not isinstance(key, yaml.ScalarNode):
+                raise _NotPlain
+            name = _plain(key, depth + 1)
+            if name in mapping:
+                raise _NotPlain
+            mapping[name] = _plain(value, depth + 1)
+        return mapping
+    if isinstance(node, yaml.SequenceNode) and node.tag == _SEQ_TAG:
+        return [_plain(item, depth + 1) for item in node.value]
+    raise _NotPlain
 
 
 def _check_tree(root: yaml.Node, source: str) -> None:
