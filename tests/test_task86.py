@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import mpmath
@@ -12,7 +13,7 @@ from typer.testing import CliRunner
 from dynagrade.cli import app
 from dynagrade.grading.compare import compare_expression
 from dynagrade.grading.equations import compare_equations, split_equations
-from dynagrade.models import EquationsAnswer, ExpressionAnswer
+from dynagrade.models import Answer, EquationsAnswer, ExpressionAnswer
 from dynagrade.tasks.t86 import TASK, check_file, solve
 from dynagrade.tasks.t86.solver import answers
 from tests.sweep import variants
@@ -26,6 +27,13 @@ def path(variant: str) -> Path:
     return TASK.load(variant)
 
 
+@functools.cache
+def key_answers(variant: str) -> dict[str, Answer]:
+    """The key's answers of a variant, built once per worker (the example's take ~3 s): the
+    tests below only read them."""
+    return answers(path(variant))
+
+
 @pytest.mark.slow  # dynagrade check in CI runs these checks on every variant
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_check_passes(variant: str) -> None:
@@ -37,7 +45,7 @@ def test_every_check_passes(variant: str) -> None:
 
 @pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_equivalent_systems_grade_as_right_and_a_slip_as_wrong(variant: str) -> None:
-    key = answers(path(variant))["equations"]
+    key = key_answers(variant)["equations"]
     assert isinstance(key, EquationsAnswer)
     first, second = key.equations
     scaled = f"2*({first.split('=')[0]}) = 2*({first.split('=')[1]}); {second}"
@@ -54,7 +62,7 @@ def test_equivalent_systems_grade_as_right_and_a_slip_as_wrong(variant: str) -> 
 
 @pytest.mark.parametrize("variant", variants(VARIANTS))
 def test_laws_grade_as_right_and_off_by_ten_percent_as_wrong(variant: str) -> None:
-    laws = [a for a in answers(path(variant)).values() if isinstance(a, ExpressionAnswer)]
+    laws = [a for a in key_answers(variant).values() if isinstance(a, ExpressionAnswer)]
     sol = solve(path(variant))
     assert (sol.laws is None) == (not laws)
     for law in laws:
@@ -183,7 +191,7 @@ def test_friction_that_holds_is_reported_not_given_a_sense(tmp_path: Path) -> No
 def test_a_classic_mistake_is_named(variant: str) -> None:
     """Each mistake model the key carries (wheels' inertia, friction or viscosity forgotten,
     viscosity on the absolute velocity) is recognised when a student makes it."""
-    key = answers(path(variant))["equations"]
+    key = key_answers(variant)["equations"]
     assert isinstance(key, EquationsAnswer)
     for name, system in key.mistakes.items():
         verdict = compare_equations(key, "; ".join(system))
@@ -192,7 +200,7 @@ def test_a_classic_mistake_is_named(variant: str) -> None:
 
 
 def test_the_example_names_the_forgotten_wheel_inertia() -> None:
-    key = answers(path("example"))["equations"]
+    key = key_answers("example")["equations"]
     assert isinstance(key, EquationsAnswer)
     assert {"inertia-forgotten", "viscosity-forgotten"} <= set(key.mistakes)
     verdict = compare_equations(key, "; ".join(key.mistakes["inertia-forgotten"]))
