@@ -203,6 +203,37 @@ def block_formulas(
     return tuple(r for r in roots if set(r) == set(unknowns))
 
 
+def _values_on(
+    branch: Mapping[sp.Symbol, sp.Expr],
+    formulas: Sequence[Mapping[sp.Symbol, sp.Expr]],
+    residuals: Sequence[sp.Expr],
+    unknowns: Sequence[sp.Symbol],
+    digits: int,
+) -> list[dict[sp.Symbol, sp.Expr]]:
+    """Return each formula's values of the unknowns on a branch, to ``digits`` digits.
+
+    A formula may be singular where the block is not: sympy solves b - d + h/tan(beta) = 0 as
+    b = (d tan(beta) - h)/tan(beta), which is nan at beta = 90 deg although b = d there.  If a
+    formula gives nan or an infinity, the block is solved again with the branch's numbers put
+    in first; roots that are still not finite are dropped.
+    """
+    out = [{s: sp.N(f[s].subs(branch), digits) for s in unknowns} for f in formulas]
+    if all(_finite(v) for values in out for v in values.values()):
+        return out
+    numbers = [r.subs(branch) for r in residuals]
+    if any(r.has(sp.nan, sp.zoo) for r in numbers):
+        return []
+    roots = sp.solve(numbers, list(unknowns), dict=True)
+    out = [{s: sp.N(r[s], digits) for s in unknowns} for r in roots if set(r) == set(unknowns)]
+    return [values for values in out if all(_finite(v) for v in values.values())]
+
+
+def _finite(value: sp.Expr) -> bool:
+    """Return False for nan and the infinities; True for finite numbers and for expressions
+    still holding a symbol (those are skipped by the caller, not here)."""
+    return not value.is_number or value.is_finite is True
+
+
 def solve_exact(
     plan_: Plan,
     equations_givens: Mapping[sp.Symbol, sp.Expr],
@@ -226,8 +257,7 @@ def solve_exact(
             raise SolveError(f"{where}: sympy cannot solve for {block.unknowns}: {exc}") from exc
         grown: list[dict[sp.Symbol, sp.Expr]] = []
         for branch in branches:
-            for formula in formulas:
-                values = {s: sp.N(formula[s].subs(branch), digits) for s in block.unknowns}
+            for values in _values_on(branch, formulas, residuals, block.unknowns, digits):
                 if any(not v.is_number for v in values.values()):
                     continue  # the formula needs a quantity this branch does not fix
                 if any(abs(sp.im(v)) > 10 ** (-digits // 2) for v in values.values()):

@@ -13,6 +13,7 @@ import stays light (sympy, scipy, pint only when something must be computed).
 
 from __future__ import annotations
 
+import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -167,9 +168,18 @@ def key_text(key: AnswerKey) -> str:
         else:
             units = (f"t in s, result in {a.unit}" if a.variable == "t"
                      else f"{a.variable} and the result in {a.unit}")  # fmt: skip
-            lines.append(f"  {a.label} = {a.expr}   ({units})")
+            lines.append(f"  {a.label} = {_six_figures(a.expr)}   ({units})")
     lines.extend(f"    {step.text}" for step in key.steps)
     return "\n".join(lines)
+
+
+_DECIMAL = re.compile(r"\d+\.\d+(?:[eE][+-]?\d+)?")
+
+
+def _six_figures(expr: str) -> str:
+    """Round every decimal of an expression to 6 significant figures, as the numbers above it
+    (display only: the key keeps full precision, and ``--json`` prints it)."""
+    return _DECIMAL.sub(lambda m: f"{float(m[0]):.6g}", expr)
 
 
 def key_json_text(key: AnswerKey) -> str:

@@ -10,6 +10,7 @@ An empty list means the figure is fine.  The contract (``FIGURE_CONTRACT.md``) i
 * no body element fully covered by filled bodies or supports drawn after it;
 * both ends of every thread within 1 px of a body's outline or of a support;
 * no two label boxes overlapping (0.5 px tolerance), every text at font-size >= 12;
+* every shape and label box on the canvas (0.5 px tolerance);
 * the labels a variant needs (points, bodies, givens) and a coordinate with an arrow present.
 
 The SVG is read by :mod:`dynagrade.svgread` (paint order, inherited roles and transforms,
@@ -241,6 +242,23 @@ def check_label_overlaps(root: ET.Element) -> list[str]:
     return problems
 
 
+def check_inside(root: ET.Element, tolerance: float = LABEL_TOLERANCE) -> list[str]:
+    """Check every shape and every label box lies on the canvas (a cut figure hides a part)."""
+    from shapely.geometry import box
+
+    w, h = attr_float(root, "width"), attr_float(root, "height")
+    canvas = box(-tolerance, -tolerance, w + tolerance, h + tolerance)
+    problems = []
+    for item in drawn(root):
+        geom = label_box(item) if item.tag == "text" and text_of(item) else geometry(item)
+        if geom is not None and not geom.is_empty and not canvas.covers(geom):
+            x0, y0, x1, y1 = geom.bounds
+            what = f"label {text_of(item)!r}" if item.tag == "text" else f"{item.tag}"
+            problems.append(f"{what} ({item.role} {item.name}) reaches off the {w:g}x{h:g} "
+                            f"canvas: x {x0:.1f}..{x1:.1f}, y {y0:.1f}..{y1:.1f}")  # fmt: skip
+    return problems
+
+
 def check_font_sizes(root: ET.Element) -> list[str]:
     """Check every text has a font-size (px) of at least 12."""
     problems = []
@@ -334,6 +352,7 @@ def check(
             check_thread_ends,
             check_label_overlaps,
             check_font_sizes,
+            check_inside,
         ):
             problems += fn(root)
         problems += check_required_labels(root, labels)

@@ -414,8 +414,8 @@ def _failed_checks(task: Any, file: Path) -> list[str]:
         results = task.check_file(file)
     except ValueError as exc:  # a row the solver refuses (SolveError is a ValueError)
         return [f"cannot be solved: {str(exc).split(': ')[-1][:60]}"]
-    except (ArithmeticError, TypeError) as exc:  # a solver defect on these numbers (8.1: a NaN
-        # compared in algebra.solve_exact): refused and counted by its type, never kept
+    except (ArithmeticError, TypeError) as exc:  # a solver defect on these numbers (none is
+        # known since 8.1's NaN at beta = 90 deg): refused and counted by its type, never kept
         return [f"checks crashed: {type(exc).__name__}: {str(exc)[:40]}"]
     return [r.name for r in results if not r.ok]
 

@@ -25,7 +25,7 @@ def pytest_configure(config: pytest.Config) -> None:
     up in the user's cache folder.  A ``DYNAGRADE_CACHE`` the caller set wins: a cold run is
     ``DYNAGRADE_CACHE=$(mktemp -d) python -m pytest``.  xdist's workers inherit the variable.
     """
-    if os.environ.get(ENV, "").strip() or config.cache is None:
+    if os.environ.get(ENV, "").strip() or getattr(config, "cache", None) is None:
         return
     os.environ[ENV] = str(config.cache.mkdir("dynagrade-cache"))
 

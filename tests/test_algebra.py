@@ -87,3 +87,27 @@ def test_structural_zero_removes_a_symbol():
     p = algebra.plan(eqs(a - P / M - 1), {P: sp.Integer(0)}, [a], where="t")
     got = algebra.solve_closed(p, {P: sp.Integer(0)}, {a: Domain()}, where="t")
     assert got[a] == 1.0
+
+
+@pytest.mark.parametrize("method", ["exact", "closed"])
+def test_a_formula_singular_where_the_block_is_not_still_solves(method):
+    """8.1's worked example with a vertical rock face: b = d - h/tan(beta) at beta = 90 deg.
+
+    sympy solves the block as b = (d tan(beta) - h)/tan(beta), which is zoo/zoo = nan there; the
+    exact backend solves the block again with the numbers put in (it raised "Invalid NaN
+    comparison" before), the closed one meets tan(pi/2) = 1.6e16 in floats.
+    """
+    b, d, h, beta = sp.symbols("b d h beta", real=True)
+    givens = {d: sp.Rational(21, 10), h: sp.Integer(5), beta: sp.pi / 2}
+    domains = {b: POS, d: POS, h: POS, beta: Domain(0, math.pi / 2, False, True, "lin")}
+    p = algebra.plan(eqs(b - d + h / sp.tan(beta)), givens, [b], where="t")
+    solve = algebra.solve_exact if method == "exact" else algebra.solve_closed
+    assert solve(p, givens, domains, where="t")[b] == pytest.approx(2.1, rel=1e-14)
+
+
+def test_a_block_that_stays_singular_is_refused_not_crashed():
+    # y = 2 from the first block, then x = 1/(y - 2): no finite root, however it is solved.
+    p = algebra.plan(eqs(y - 2, x * (y - 2) - 1), {}, [x], where="t")
+    assert [b.unknowns for b in p.blocks] == [(y,), (x,)]
+    with pytest.raises(SolveError, match="no physically admissible"):
+        algebra.solve_exact(p, {}, DOMAINS, where="t")

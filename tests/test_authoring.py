@@ -43,7 +43,7 @@ def test_guide_runs_literally(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stdout + done.stderr
     out = done.stdout
     assert "ok   8.5 drum.yaml: 5/5 checks" in out
-    assert "phi(t) = 0.1*cos(15.81138830" in out
+    assert "phi(t) = 0.1*cos(15.8114*t)" in out  # k = √(C/A) = √250 1/s, to 6 figures
     quoted = "drum/broken.yaml:25: scene.connections.0 (fixed).coordinte: Extra inputs"
     assert quoted in text and quoted in out
     assert "ok   8.4 v07-book.yaml" in out

@@ -39,3 +39,20 @@ def test_an_ill_posed_variant_fails_the_first_check(task81):
     )
     assert [(r.name, r.ok) for r in results] == [("well-posed", False)]
     assert "too few givens" in results[0].message
+
+
+def test_a_vertical_rock_face_is_checked_like_any_other(task81):
+    """The worked example at beta = 90 deg: the ledge is as wide as the throw, b = d.
+
+    Fresh data drew this angle (75 deg +25 %); the exact solve crashed on sympy's singular form
+    of b = d - h/tan(beta) before (algebra._values_on).
+    """
+    scene = task81.load("example")
+    vertical = _with(scene, given={**scene.variant.given, "beta": "90 deg"})
+    results = check_scene(vertical)
+    assert [f"{r.name}: {r.message}" for r in results if not r.ok] == []
+    from dynagrade.tasks.t81.solver import solve
+
+    values = solve(vertical, "exact").values
+    assert values["b"] == pytest.approx(values["d"], rel=1e-14)
+    assert values["d"] == pytest.approx(2.103559659301914, rel=1e-12)  # as at 75 deg: the throw

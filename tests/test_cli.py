@@ -153,6 +153,16 @@ def test_solve_path_answer_is_an_expression():
     assert path["variable"] == "x" and path["unit"] == "m" and "x^2" in path["expr"]
 
 
+def test_solve_prints_a_law_to_six_figures_and_json_keeps_every_digit():
+    """8.5 v1: y(t) = 0.1 cos kt + (v0/k) sin kt with k = √(C/A) = √(16000/18) 1/s."""
+    k = (16000 / 18) ** 0.5
+    line = next(s for s in run("solve", "8.5", "1").output.splitlines() if "y(t) =" in s)
+    assert f"cos({k:.6g}*t)" in line and f"sin({k:.6g}*t)" in line
+    assert "0.1*cos" in line  # a short decimal is printed as it is
+    expr = json.loads(run("solve", "8.5", "1", "--json").output)["answers"]["y_t"]["expr"]
+    assert f"{k!r}"[:15] in expr  # full precision where a program reads it
+
+
 def test_solve_file(tmp_path):
     src = Path(__file__).parents[1] / "variants" / "8.1" / "v01.yaml"
     mine = tmp_path / "mine.yaml"

@@ -399,6 +399,18 @@ CASES: list[tuple[str, Check, str, str | None]] = [
         svg(thread(0, 50, 100, 50) + label("T", 40, 55)),
         "crosses",
     ),
+    ("all on the canvas", fc.check_inside, svg(disc("1", 50, 50, 20) + label("1", 46, 55)), None),
+    ("a wheel cut by the edge", fc.check_inside, svg(disc("1", 50, 90, 20)), "reaches off"),
+    ("a label past the edge", fc.check_inside, svg(label("v_B", 190, 50)), "reaches off"),
+    (
+        "a rotated load past the edge",
+        fc.check_inside,
+        svg(
+            '<g data-role="body" data-name="1" transform="rotate(90 100 50)">'
+            '<rect x="20" y="45" width="160" height="10"/></g>'
+        ),
+        "reaches off",
+    ),
 ]
 
 

@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from dynagrade import figcheck
-from dynagrade.scene.figure import BOX, H, W, _add, draw, layout, outline
+from dynagrade import figcheck, svgread
+from dynagrade.scene.figure import BOX, MB, MT, H, W, _add, draw, layout, outline
 from dynagrade.scene.figure_names import force_letter, geometric_parameters, named_points
 from dynagrade.scene.figure_svg import pretty_expr, seg_dist
 from dynagrade.scene.model import Model, Scene
@@ -48,7 +48,9 @@ def test_svg_is_well_formed_deterministic_and_labelled(cases, name: str, q) -> N
     svg = draw(model, values, q=q, notes=["to scale", "a < b & c"])
     assert svg == draw(model, values, q=q, notes=["to scale", "a < b & c"])
     root = ET.fromstring(svg)
-    assert root.get("viewBox") == f"0 0 {W} {H}"
+    height = int(root.get("height", ""))
+    assert root.get("width") == str(W) and height <= H
+    assert root.get("viewBox") == f"0 0 {W} {height}"
     assert not re.search(r"nan|inf", svg, re.IGNORECASE)
     texts = ["".join(t.itertext()) for t in root.iter("{http://www.w3.org/2000/svg}text")]
     for body in model.scene.bodies:
@@ -509,3 +511,23 @@ def test_primitive_is_drawn(name: str) -> None:
             f".//*[@data-role='{role}'][@data-name='{element}']"
         ), f"no {role} {element}"
     looks(svg)
+
+
+@pytest.mark.parametrize("name", ["82", "84", "v01"])
+def test_the_canvas_is_as_tall_as_the_scene(cases, name: str) -> None:  # type: ignore[no-untyped-def]
+    """W wide, at most H tall: no empty band above or below the drawing beyond the margins and
+    the room kept for labels (22 px) around every point; the wide worked example of 8.2 is cut
+    to ~250 px (its sheet printed on two pages at 400)."""
+    model, values = cases[name]
+    root, _ = figcheck.parse(draw(model, values))
+    assert root is not None
+    bounds = []
+    for item in figcheck.drawn(root):
+        text = item.tag == "text" and "".join(item.element.itertext()).strip()
+        geom = svgread.label_box(item) if text else figcheck.geometry(item)
+        if geom is not None and not geom.is_empty:
+            bounds.append(geom.bounds)
+    height = float(root.get("height", ""))
+    top, bottom = min(b[1] for b in bounds), max(b[3] for b in bounds)
+    assert 0 <= top <= MT + 22 and height - MB - 22 <= bottom <= height
+    assert (height < 300) == (name == "82")

@@ -110,6 +110,7 @@ class Layout:
     brakes: tuple[tuple[Pt, Pt, str, str], ...] = ()  # rim point, outward unit, press name, text
     ev: Any = None  # the numbers (:class:`_Eval`) and the world (:class:`_World`) it came from
     world: Any = None
+    height: int = H  # the canvas: W wide, as tall as the scene needs (at most H)
 
     def px(self, p: Pt) -> Pt:
         """Return the SVG point of a world point (m, y up)."""
@@ -403,7 +404,11 @@ def layout(
     for _brake, (rim, n) in shoes:
         extra.append((rim, (n[0] * 72, -n[1] * 72)))
     aw, ah = W - ML - MR, H - MT - MB - 16 * notes
-    s, origin = _fit(extra, aw, ah)
+    s, origin, used = _fit(extra, aw, ah)
+    # A wide scene leaves rows empty above and below it: the canvas loses them, so a sheet
+    # does not carry a band of white paper (the 8.2 example printed on two pages).
+    height = min(H, math.ceil(H - (ah - used)))
+    origin = (origin[0], origin[1] - (H - height) / 2)
     px = Layout(s, origin, {}, (), (), (), (), (), (), ()).px
     kinds = {b.name: called(text, b.name) for b in model.scene.bodies}
     riders = carriers(model.scene)
@@ -480,7 +485,7 @@ def layout(
         s, origin, shapes, tuple(segments),
         tuple((px(p), (d[0], -d[1])) for p, d in anchors),
         tuple(surfaces), supports, tuple(px(p) for p in w.pins), tuple(arrows), tuple(couples),
-        tuple(coil_px), tuple(brakes), ev=ev, world=w,
+        tuple(coil_px), tuple(brakes), ev=ev, world=w, height=height,
     )  # fmt: skip
 
 
@@ -678,9 +683,9 @@ def _clip_threads(model: Model, threads: Sequence[tuple[str, int, Pt, Pt]],
     return out
 
 
-def _fit(points: Sequence[tuple[Pt, Pt]], aw: float, ah: float) -> tuple[float, Pt]:
-    """Return the largest scale (and the origin centring it) at which every world point, moved
-    by its px offset (SVG, y down), fits aw x ah px."""
+def _fit(points: Sequence[tuple[Pt, Pt]], aw: float, ah: float) -> tuple[float, Pt, float]:
+    """Return the largest scale at which every world point, moved by its px offset (SVG, y
+    down), fits aw x ah px, the origin centring it, and the height (px) it takes."""
 
     def extent(s: float) -> tuple[float, float, float, float]:
         xs = [s * p[0] + o[0] for p, o in points]
@@ -701,8 +706,9 @@ def _fit(points: Sequence[tuple[Pt, Pt]], aw: float, ah: float) -> tuple[float, 
                 lo, hi = ((lo + hi) / 2, hi) if fits((lo + hi) / 2) else (lo, (lo + hi) / 2)
             s = lo
         a, b, c, d = extent(s)
-        return s, (ML + (aw - (b - a)) / 2 - a, MT + (ah - (d - c)) / 2 - c)
-    return s, (ML + (aw - s * (x1 - x0)) / 2 - s * x0, MT + (ah - s * (y1 - y0)) / 2 + s * y1)
+        return s, (ML + (aw - (b - a)) / 2 - a, MT + (ah - (d - c)) / 2 - c), d - c
+    used = s * (y1 - y0)
+    return s, (ML + (aw - s * (x1 - x0)) / 2 - s * x0, MT + (ah - used) / 2 + s * y1), used
 
 
 def _shoe(w: _World, body: str, radius: float, lines: Sequence[tuple[Pt, Pt]]) -> tuple[Pt, Pt]:

@@ -23,7 +23,7 @@ import math
 from collections.abc import Mapping, Sequence
 from xml.sax.saxutils import escape
 
-from dynagrade.scene.figure import H, Pt, W, layout
+from dynagrade.scene.figure import Pt, W, layout
 from dynagrade.scene.figure_bodies import draw_bodies
 from dynagrade.scene.figure_elastic import draw_springs, draw_threads
 from dynagrade.scene.figure_forces import draw_coordinates, draw_forces
@@ -52,7 +52,8 @@ def render(
     ``links``: extra bars of bodies (world ends), e.g. a crank's arm or links joined by pins."""
     lay = layout(model, values, q, notes=len(notes), text=text)
     names = {b.name: (labels or {}).get(b.name, b.name) for b in model.scene.bodies}
-    cv = Canvas(W, H)
+    h = lay.height
+    cv = Canvas(W, h)
     marks = Marks()
     shapes = lay.shapes
     draw_surfaces(cv, lay, marks)
@@ -85,14 +86,14 @@ def render(
                 continue
         cv.label(lab.anchor, lab.text, lab.name, dist=lab.dist, prefer=lab.prefer)
     for k, note in enumerate(notes):
-        cv.note((8, H - 8 - 16 * (len(notes) - 1 - k)), note)
+        cv.note((8, h - 8 - 16 * (len(notes) - 1 - k)), note)
     small = [n for n, sh in shapes.items() if sh.kind == "circle" and sh.radius < 5.0]
     scale = "schematic" if small else "true"
     attrs = f' data-scale="{scale}"'
     if marks.unplaced:
         attrs += f' data-unplaced="{escape(" ".join(marks.unplaced))}"'
     head_ = (
-        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {W} {H}" width="{W}" height="{H}" '
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {W} {h}" width="{W}" height="{h}" '
         'font-family="DejaVu Sans, Arial, Helvetica, sans-serif" stroke="black" fill="none"'
         f"{attrs}>\n<title>{escape(model.scene.title)}</title>"
     )

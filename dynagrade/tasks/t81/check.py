@@ -80,16 +80,24 @@ def well_posed(sol: Solution, result) -> Check:  # type: ignore[no-untyped-def]
 
 
 def sensitivity(sol: Solution, result) -> list[Check]:  # type: ignore[no-untyped-def]
-    """Every given changes some answer: perturb it slightly and re-solve."""
+    """Every given changes some answer: perturb it slightly and re-solve.
+
+    A given at the end of its range (a rock face at beta = 90 deg) is moved inwards instead.
+    """
     base = answer_vector(sol)
     out = []
     for name in sol.scene.variant.given:
         value = sol.values[name]
         # A zero given (v_A = 0) may act only to second order: bump it by a finite amount.
         step = SENSITIVITY_STEP * abs(value) if value else ZERO_STEP
-        bumped = _bump(sol.scene, name, value + step)
         try:
-            moved = answer_vector(solve(bumped, "closed"))
+            try:
+                moved = answer_vector(solve(_bump(sol.scene, name, value + step), "closed"))
+            except SolveError as exc:
+                if "out of range" not in str(exc):
+                    raise
+                step = -step
+                moved = answer_vector(solve(_bump(sol.scene, name, value + step), "closed"))
         except SolveError as exc:
             if value == 0 and "too few givens" in str(exc):
                 out.append(result(f"{name} matters", True, f"{name} = 0 removes a term "
