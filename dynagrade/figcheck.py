@@ -7,7 +7,8 @@ An empty list means the figure is fine.  The contract (``FIGURE_CONTRACT.md``) i
   ``data-name``; the one exception is the paper: a first, unstroked rect covering the canvas;
 * ``transform`` only as ``translate(...)`` and ``rotate(...)`` (lengths and font sizes stay px);
   no ``use``, ``image`` or ``foreignObject`` (every shape is drawn where the checker sees it);
-* no body element fully covered by filled bodies or supports drawn after it;
+* no body element fully covered by filled bodies or supports drawn after it, and no mark (an
+  angle arc, a dimension, a coordinate, a force, a couple) more than half hidden so;
 * both ends of every thread within 1 px of a body's outline or of a support;
 * no two label boxes overlapping (0.5 px tolerance), every text at font-size >= 12;
 * every shape and label box on the canvas (0.5 px tolerance);
@@ -172,6 +173,32 @@ def check_covered_bodies(root: ET.Element) -> list[str]:
             problems.append(
                 f"body {item.name}: its <{item.tag}> #{item.index} is fully covered by filled elements drawn after it"
             )
+    return problems
+
+
+MARKS = ("angle", "dimension", "coordinate", "force", "couple")
+"""Roles whose elements a student must see whole: what marks a given or an unknown."""
+
+
+def check_hidden_marks(root: ET.Element, most: float = 0.5) -> list[str]:
+    """Check no mark (angle arc, dimension, coordinate, force, couple) has more than half of
+    its lines under filled bodies or supports drawn after it."""
+    from shapely.ops import unary_union
+
+    items = [(i, geometry(i)) for i in drawn(root) if i.tag in SHAPES]
+    problems = []
+    for k, (item, geom) in enumerate(items):
+        if item.role not in MARKS or geom is None or geom.is_empty:
+            continue
+        later = [g for other, g in items[k + 1 :]
+                 if other.role in ("body", "support") and is_filled(other) and g.area > 0]  # fmt: skip
+        lines = outline(geom)
+        if not later or lines.length == 0:
+            continue
+        hidden = unary_union(later).buffer(0.01).intersection(lines).length / lines.length
+        if hidden > most:
+            problems.append(f"{item.role} {item.name}: {hidden:.0%} of its <{item.tag}> "
+                            f"#{item.index} is under filled elements drawn after it")  # fmt: skip
     return problems
 
 
@@ -349,6 +376,7 @@ def check(
         for fn in (
             check_roles,
             check_covered_bodies,
+            check_hidden_marks,
             check_thread_ends,
             check_label_overlaps,
             check_font_sizes,

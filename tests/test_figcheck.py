@@ -38,6 +38,12 @@ ARROW = (
 )
 
 
+ARC = (  # a dashed level and an arc of radius 20 at (100, 50), from 0 to 30 deg
+    '<g data-role="angle" data-name="alpha"><line x1="100" y1="50" x2="130" y2="50" '
+    'stroke-dasharray="3 3"/><path d="M 120,50 A 20 20 0 0 0 117.32,40"/></g>'
+)
+
+
 def disc(n: str, x: float, y: float, r: float, fill: str = "white") -> str:
     return DISC.format(n=n, x=x, y=y, r=r, f=fill)
 
@@ -398,6 +404,27 @@ CASES: list[tuple[str, Check, str, str | None]] = [
         fc.labels_crossing_lines,
         svg(thread(0, 50, 100, 50) + label("T", 40, 55)),
         "crosses",
+    ),
+    (
+        "an angle arc drawn over the body it lies on",
+        fc.check_hidden_marks,
+        svg(disc("2", 100, 50, 40) + ARC),
+        None,
+    ),
+    (
+        "an angle arc under a body drawn later (8.6 v4's tube on its cart)",
+        fc.check_hidden_marks,
+        svg(ARC + disc("2", 100, 50, 40)),
+        "under filled elements",
+    ),
+    (
+        "an angle arc a fifth under an axle's bearing",
+        fc.check_hidden_marks,
+        svg(
+            ARC + '<g data-role="support" data-name="b"><rect x="122" y="20" width="18" '
+            'height="40" fill="white"/></g>'
+        ),
+        None,
     ),
     ("all on the canvas", fc.check_inside, svg(disc("1", 50, 50, 20) + label("1", 46, 55)), None),
     ("a wheel cut by the edge", fc.check_inside, svg(disc("1", 50, 90, 20)), "reaches off"),

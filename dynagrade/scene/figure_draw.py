@@ -2,9 +2,10 @@
 
 Drawing order (nothing filled is drawn over a smaller body)::
 
-    surfaces (hatched) -> filled bodies, largest first -> rods, arms -> bearings (outside the
-    wheel, on the free side, strut to the centre) -> threads, anchors -> springs, walls ->
-    brake shoes, forces, couples -> axle dots -> coordinates -> angles and dimensions -> labels
+    surfaces (hatched) -> filled bodies, largest first -> rods, arms -> incline angles (on a
+    body that carries the face, too) -> bearings (outside the wheel, on the free side, strut
+    to the centre) -> threads, anchors -> springs, walls -> brake shoes, forces, couples ->
+    axle dots -> coordinates -> angles and dimensions -> labels
 
 Labels are placed last, most important first (body numbers, forces, coordinates, givens,
 points), each on the first free spot around its anchor (:class:`~.figure_svg.Canvas`).
@@ -31,7 +32,7 @@ from dynagrade.scene.figure_givens import draw_givens
 from dynagrade.scene.figure_marks import Marks, circle_lines
 from dynagrade.scene.figure_names import called, sheet_names
 from dynagrade.scene.figure_points import draw_points
-from dynagrade.scene.figure_supports import draw_bearings, draw_surfaces
+from dynagrade.scene.figure_supports import draw_bearings, draw_inclines, draw_surfaces
 from dynagrade.scene.figure_svg import SIZE, Canvas, circle, n2
 from dynagrade.scene.model import Model
 
@@ -59,6 +60,7 @@ def render(
     draw_surfaces(cv, lay, marks)
     kinds = {b.name: called(text, b.name) for b in model.scene.bodies}
     draw_bodies(cv, lay, names, marks, links, kinds, sheet_names(model.scene, text))
+    draw_inclines(cv, lay, marks)
     draw_bearings(cv, lay, model)
     draw_threads(cv, lay, model)
     draw_springs(cv, lay, marks)

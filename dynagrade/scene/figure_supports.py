@@ -45,6 +45,11 @@ def draw_surfaces(cv: Canvas, lay: Layout, marks: Marks) -> None:
             ends = (add(ends[0], u, t0), add(ends[0], u, t1))
         band = (add(ends[0], s.side, 6), add(ends[1], s.side, 6))  # the ticks: kept clear too
         cv.add("support", f"ground-{s.body}", hatch(*ends, s.side), [ends, band])
+
+
+def draw_inclines(cv: Canvas, lay: Layout, marks: Marks) -> None:
+    """Mark the angle of every inclined surface; drawn after the bodies, since the arc of a
+    face carried by a body (the tube on the cart of 8.6 v4) lies on that body."""
     for s in lay.surfaces:
         if s.label:
             _incline(cv, s, marks)
