@@ -531,3 +531,19 @@ def test_the_canvas_is_as_tall_as_the_scene(cases, name: str) -> None:  # type: 
     top, bottom = min(b[1] for b in bounds), max(b[3] for b in bounds)
     assert 0 <= top <= MT + 22 and height - MB - 22 <= bottom <= height
     assert (height < 300) == (name == "82")
+
+
+@pytest.mark.parametrize("name", ["handle", "travel"])
+def test_a_screw_is_drawn_threaded_with_its_lead_named(name: str) -> None:
+    """The screw press of tests/scenes/screw83: the lead p is a given, so the figure names it
+    beside the threaded shaft, and the figure meets the contract with p among its labels."""
+    from dynagrade.tasks.registry import get_task
+
+    path = Path(__file__).parent / "scenes" / "screw83" / f"{name}.yaml"
+    svg = get_task("8.3").figure(path)
+    assert figcheck.check(svg, labels=["p", "r", "screw", "ram", "O"]) == []
+    root, _ = figcheck.parse(svg)
+    assert root is not None and figcheck.labels_crossing_lines(root) == []
+    shaft = next(i for i in figcheck.drawn(root) if i.name == "screw" and i.tag == "path")
+    lead = next(i for i in figcheck.drawn(root) if i.tag == "text" and i.name == "p")
+    assert svgread.label_box(lead).distance(figcheck.geometry(shaft)) < 12  # beside the shaft

@@ -4,6 +4,7 @@ a screw's threaded shaft, a pendulum's radius, and the bodies' numbers."""
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Mapping, Sequence
 
 from dynagrade.scene.connections import (
@@ -29,7 +30,9 @@ def draw_bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: Marks,
     filled = sorted((n for n, sh in lay.shapes.items() if area(sh) > 0),
                     key=lambda n: -area(lay.shapes[n]))  # fmt: skip
     still = still_wheels(lay)
-    _screws(cv, lay)  # under the wheel and the nut: the shaft runs out of the one into the other
+    _screws(
+        cv, lay, marks
+    )  # under the wheel and the nut: the shaft runs out of the one into the other
     for name in filled:
         sh = lay.shapes[name]
         if sh.kind == "circle":
@@ -158,11 +161,12 @@ def _crank_label(lay: Layout, name: str, alias: str, cranks: Sequence[str],
     marks.named.add(alias)
 
 
-def _screws(cv: Canvas, lay: Layout) -> None:
+def _screws(cv: Canvas, lay: Layout, marks: Marks) -> None:
     """Draw each screw as a threaded shaft along its axis from the turning body's centre through
-    the nut and a little beyond (the nut's box is drawn over it)::
+    the nut and a little beyond (the nut's box is drawn over it), its lead named beside it::
 
         ( ● )=/=/=/=/=[nut]=/=
+                 p
     """
     for c in lay.ev.model.scene.connections:
         if not isinstance(c, Screw):
@@ -182,6 +186,10 @@ def _screws(cv: Canvas, lay: Layout) -> None:
         d = " ".join(f"M {pts(p)} L {pts(q)}" for p, q in sides + ticks)
         body = f'<path d="{d}" stroke-width="1"/>'
         cv.add("body", c.turns, body, sides + ticks)
+        lead = re.fullmatch(r"\s*-?\s*([A-Za-z_]\w*)\s*", str(c.pitch))  # p, or -p left-handed
+        if lead is not None and lead[1] in lay.ev.model.scene.parameters:
+            mid = add(a, u, max(abs(t) - rim, 0.0) / 2)
+            marks.put(3, Label(mid, pretty(lead[1]), lead[1], dist=8, prefer=v))
 
 
 def _cart_wheels(sh: Shape, lay: Layout, name: str) -> list[Pt]:

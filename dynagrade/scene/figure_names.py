@@ -16,7 +16,7 @@ import re
 
 import sympy as sp
 
-from dynagrade.scene.connections import Carried, CrankSlider, Fixed, Rolls, Slides, Thread
+from dynagrade.scene.connections import Carried, CrankSlider, Fixed, Rolls, Screw, Slides, Thread
 from dynagrade.scene.model import Scene
 
 POINT = re.compile(r"^(?:[ABCDEKO]\d*)+$")
@@ -72,6 +72,8 @@ def geometric_parameters(scene: Scene) -> list[str]:
         if isinstance(c, Thread):
             for seg in c.segments:
                 used |= _names(seg.angle) | _names(seg.a.radius) | _names(seg.b.radius)
+        if isinstance(c, Screw):  # the lead, named beside the threaded shaft
+            used |= _names(c.pitch)
     for f in scene.forces:
         for key in ("angle", "radius", "at", "to_radius", "to_angle"):
             used |= _names(getattr(f, key, None))
