@@ -13,7 +13,6 @@ import stays light (sympy, scipy, pint only when something must be computed).
 
 from __future__ import annotations
 
-import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -158,6 +157,11 @@ def _variant_file(
 
 def key_text(key: AnswerKey) -> str:
     """Return the answer key as ``solve`` prints it (6 significant figures, then the steps)."""
+    from dynagrade.expr import round_decimals
+
+    def six(v: float) -> str:
+        return f"{v:.6g}"
+
     lines = [f"task {key.task}, variant {key.variant}  (method: {key.method})"]
     for a in key.answers.values():
         if a.kind == "quantity":
@@ -168,18 +172,10 @@ def key_text(key: AnswerKey) -> str:
         else:
             units = (f"t in s, result in {a.unit}" if a.variable == "t"
                      else f"{a.variable} and the result in {a.unit}")  # fmt: skip
-            lines.append(f"  {a.label} = {_six_figures(a.expr)}   ({units})")
+            # to 6 figures, as the numbers above it (--json prints every digit)
+            lines.append(f"  {a.label} = {round_decimals(a.expr, six)}   ({units})")
     lines.extend(f"    {step.text}" for step in key.steps)
     return "\n".join(lines)
-
-
-_DECIMAL = re.compile(r"\d+\.\d+(?:[eE][+-]?\d+)?")
-
-
-def _six_figures(expr: str) -> str:
-    """Round every decimal of an expression to 6 significant figures, as the numbers above it
-    (display only: the key keeps full precision, and ``--json`` prints it)."""
-    return _DECIMAL.sub(lambda m: f"{float(m[0]):.6g}", expr)
 
 
 def key_json_text(key: AnswerKey) -> str:

@@ -564,6 +564,15 @@ def tidy_number(value: float, ulps: int = 4) -> sympy.Number:
     return sympy.Float(repr(value))
 
 
+_DECIMAL_IN_TEXT = re.compile(r"\d+\.\d+(?:[eE][+-]?\d+)?")
+
+
+def round_decimals(text: str, show: Callable[[float], str]) -> str:
+    """Return an expression's text with every decimal in it written by ``show`` (display only:
+    a key keeps its full-precision text)."""
+    return _DECIMAL_IN_TEXT.sub(lambda m: show(float(m[0])), text)
+
+
 def polynomial_text(coefficients: Sequence[float], variable: str) -> str:
     """Print c0 + c1 x + c2 x² ... in rising powers as a textbook does (``x - 0.0981*x^2``:
     computed coefficients tidied by :func:`tidy_number`, zero terms left out)."""

@@ -25,6 +25,7 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
+from typing import Any
 
 from dynagrade.svgread import (
     NUM,
@@ -161,19 +162,21 @@ def check_covered_bodies(root: ET.Element) -> list[str]:
     for k, (item, geom) in enumerate(items):
         if item.role != "body" or geom is None or geom.is_empty:
             continue
-        later = [
-            g
-            for other, g in items[k + 1 :]
-            if other.role in ("body", "support")
-            and other.owner is not item.owner
-            and is_filled(other)
-            and g.area > 0
-        ]
+        later = _filled_after(items, k)
         if later and unary_union(later).buffer(0.01).covers(geom):
             problems.append(
                 f"body {item.name}: its <{item.tag}> #{item.index} is fully covered by filled elements drawn after it"
             )
     return problems
+
+
+def _filled_after(items: list[tuple[Drawn, Any]], k: int) -> list[Any]:
+    """Return the areas of the filled bodies and supports drawn after ``items[k]`` (of another
+    element group than its own)."""
+    item = items[k][0]
+    return [g for other, g in items[k + 1 :]
+            if other.role in ("body", "support") and other.owner is not item.owner
+            and is_filled(other) and g.area > 0]  # fmt: skip
 
 
 MARKS = ("angle", "dimension", "coordinate", "force", "couple")
@@ -190,8 +193,7 @@ def check_hidden_marks(root: ET.Element, most: float = 0.5) -> list[str]:
     for k, (item, geom) in enumerate(items):
         if item.role not in MARKS or geom is None or geom.is_empty:
             continue
-        later = [g for other, g in items[k + 1 :]
-                 if other.role in ("body", "support") and is_filled(other) and g.area > 0]  # fmt: skip
+        later = _filled_after(items, k)
         lines = outline(geom)
         if not later or lines.length == 0:
             continue

@@ -33,6 +33,7 @@ import jinja2
 from markupsafe import Markup
 from markupsafe import escape as html_escape
 
+from dynagrade.expr import round_decimals
 from dynagrade.grading.compare import SYMBOLIC_BASES, format_sig
 from dynagrade.models import AnswerKey, EquationsAnswer, ExpressionAnswer, SheetData
 from dynagrade.resources import templates_dir
@@ -284,7 +285,7 @@ def render_key(entries: Sequence[KeyEntry], *, fmt: Format, overview: Sequence[o
 
 def _sig_numbers(expr: str) -> str:
     """Round every decimal in an expression to 4 significant figures (for display)."""
-    return re.sub(r"\d+\.\d+(?:[eE][+-]?\d+)?", lambda m: format_sig(float(m[0]), SIGFIGS), expr)
+    return round_decimals(expr, lambda v: format_sig(v, SIGFIGS))
 
 
 def key_rows(key: AnswerKey, symbols: dict[str, str] | None = None) -> tuple[KeyRow, ...]:

@@ -30,9 +30,8 @@ def draw_bodies(cv: Canvas, lay: Layout, names: Mapping[str, str], marks: Marks,
     filled = sorted((n for n, sh in lay.shapes.items() if area(sh) > 0),
                     key=lambda n: -area(lay.shapes[n]))  # fmt: skip
     still = still_wheels(lay)
-    _screws(
-        cv, lay, marks
-    )  # under the wheel and the nut: the shaft runs out of the one into the other
+    # under the wheel and the nut: the shaft runs out of the one into the other
+    _screws(cv, lay, marks)
     for name in filled:
         sh = lay.shapes[name]
         if sh.kind == "circle":

@@ -57,7 +57,7 @@ def render(
     cv = Canvas(W, h)
     marks = Marks()
     shapes = lay.shapes
-    draw_surfaces(cv, lay, marks)
+    draw_surfaces(cv, lay)
     kinds = {b.name: called(text, b.name) for b in model.scene.bodies}
     draw_bodies(cv, lay, names, marks, links, kinds, sheet_names(model.scene, text))
     draw_inclines(cv, lay, marks)

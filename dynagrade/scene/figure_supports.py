@@ -26,7 +26,7 @@ BEARING_DIRS = [d for d in DIRS8 if 0.0 in d] + [d for d in DIRS8 if 0.0 not in 
 """Below, beside, above, then the diagonals (SVG, y down)."""
 
 
-def draw_surfaces(cv: Canvas, lay: Layout, marks: Marks) -> None:
+def draw_surfaces(cv: Canvas, lay: Layout) -> None:
     hulls = {n for n, sh in lay.shapes.items() if sh.kind == "hull"}
     for s in lay.surfaces:
         if s.moving and any(lay.shapes[h].kind == "hull" for h in hulls):
